@@ -1,0 +1,1 @@
+"""The posebridge daemon: capture, inference, pipeline, CLI, viewer."""

@@ -1,0 +1,212 @@
+"""The avatar's rest skeleton in VRM1 normalized space, its landmark model, and forward kinematics.
+
+All positions are VRM1 normalized (metres, +Y up, faces +Z, +X = avatar's left) in the VRM T-pose:
+arms along ±X, palms down, thumbs forward (+Z), legs along −Y, feet on y = 0. Normalized bones have
+identity rest rotations, so a bone's world rotation is the product of local rotations down the chain.
+
+The *landmark model* places the 33 BlazePose landmarks on the rest skeleton, each rigidly attached
+to one bone. The solver builds every rest basis from these points, with the same formulas it uses on
+live landmarks, so that ``R_world = B(now) · B(rest)⁻¹`` is exact for a rigid body.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from core import landmarks as L
+from core import quat
+from core.bones import BONES, effective_parent
+
+#: Adult proportions (about 1.70 m tall), VRM1 normalized T-pose, metres.
+DEFAULT_JOINTS: dict[str, tuple[float, float, float]] = {
+    "hips": (0.0, 0.98, 0.0),
+    "spine": (0.0, 1.08, -0.005),
+    "chest": (0.0, 1.20, -0.01),
+    "upperChest": (0.0, 1.32, -0.01),
+    "neck": (0.0, 1.46, -0.01),
+    "head": (0.0, 1.56, 0.0),
+    "leftEye": (0.032, 1.645, 0.085),
+    "rightEye": (-0.032, 1.645, 0.085),
+    "leftShoulder": (0.025, 1.41, -0.01),
+    "leftUpperArm": (0.18, 1.41, -0.02),
+    "leftLowerArm": (0.46, 1.41, -0.02),
+    "leftHand": (0.71, 1.41, -0.02),
+    "leftThumbMetacarpal": (0.73, 1.40, 0.005),
+    "leftThumbProximal": (0.765, 1.395, 0.035),
+    "leftThumbDistal": (0.79, 1.39, 0.05),
+    "leftIndexProximal": (0.805, 1.41, 0.01),
+    "leftMiddleProximal": (0.81, 1.41, -0.012),
+    "leftRingProximal": (0.805, 1.41, -0.033),
+    "leftLittleProximal": (0.79, 1.405, -0.052),
+    "leftUpperLeg": (0.09, 0.93, 0.0),
+    "leftLowerLeg": (0.09, 0.50, 0.0),
+    "leftFoot": (0.09, 0.08, -0.01),
+    "leftToes": (0.09, 0.02, 0.125),
+}
+for _k, _v in list(DEFAULT_JOINTS.items()):
+    if _k.startswith("left"):
+        DEFAULT_JOINTS["right" + _k[4:]] = (-_v[0], _v[1], _v[2])
+
+#: Head landmarks relative to the head bone of the default skeleton (VRM1 normalized, metres).
+#: The nose sits about 2 cm below the ear line, as in MediaPipe's world landmarks of people looking
+#: ahead (BLAZEPOSE.md), so a neutral real head maps to the avatar's rest head.
+_HEAD_MARKERS = {
+    L.NOSE: (0.0, 0.035, 0.115),
+    L.LEFT_EYE_INNER: (0.017, 0.085, 0.09), L.LEFT_EYE: (0.032, 0.087, 0.087), L.LEFT_EYE_OUTER: (0.047, 0.086, 0.08),
+    L.RIGHT_EYE_INNER: (-0.017, 0.085, 0.09), L.RIGHT_EYE: (-0.032, 0.087, 0.087), L.RIGHT_EYE_OUTER: (-0.047, 0.086, 0.08),
+    L.LEFT_EAR: (0.075, 0.06, 0.0), L.RIGHT_EAR: (-0.075, 0.06, 0.0),
+    L.MOUTH_LEFT: (0.025, 0.0, 0.095), L.MOUTH_RIGHT: (-0.025, 0.0, 0.095),
+}
+
+
+@dataclass
+class Skeleton:
+    """A humanoid rest skeleton.
+
+    names: present bones, parents before children (VRM 1.0 names).
+    parents: index of each bone's nearest present ancestor, −1 for hips.
+    rest: ``(B, 3)`` rest world positions (VRM1 normalized T-pose, metres).
+    markers: ``(33, 3)`` rest positions of the BlazePose landmarks on this skeleton.
+    marker_bone: ``(33,)`` index of the bone each landmark is attached to.
+    """
+
+    names: tuple[str, ...]
+    parents: np.ndarray
+    rest: np.ndarray
+    markers: np.ndarray
+    marker_bone: np.ndarray
+    label: str = "default"
+    index: dict[str, int] = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.index = {n: i for i, n in enumerate(self.names)}
+
+    def has(self, name: str) -> bool:
+        return name in self.index
+
+    @property
+    def rest_local(self) -> np.ndarray:
+        """``(B, 3)`` rest translation of each bone from its parent (hips: its world position)."""
+        out = self.rest.copy()
+        nz = self.parents >= 0
+        out[nz] -= self.rest[self.parents[nz]]
+        return out
+
+    @property
+    def hips_height(self) -> float:
+        return float(self.rest[self.index["hips"], 1])
+
+    @property
+    def leg_length(self) -> float:
+        """Hip joint → ankle → ground, averaged over both legs (metres)."""
+        i = self.index
+        out = []
+        for s in ("left", "right"):
+            up, lo, ft = self.rest[i[f"{s}UpperLeg"]], self.rest[i[f"{s}LowerLeg"]], self.rest[i[f"{s}Foot"]]
+            out.append(np.linalg.norm(lo - up) + np.linalg.norm(ft - lo) + ft[1])
+        return float(np.mean(out))
+
+
+def _marker_positions(j: dict[str, np.ndarray], scale: float) -> np.ndarray:
+    """Rest landmark positions from joint positions (those the avatar lacks come from defaults)."""
+    m = np.zeros((L.COUNT, 3))
+    head = j["head"]
+    for k, off in _HEAD_MARKERS.items():
+        m[k] = head + scale * np.asarray(off)
+    for s, sign in (("left", 1.0), ("right", -1.0)):
+        S = s.upper()
+        g = lambda name: getattr(L, f"{S}_{name}")  # noqa: E731
+        m[g("SHOULDER")] = j[f"{s}UpperArm"]
+        m[g("ELBOW")] = j[f"{s}LowerArm"]
+        hand = j[f"{s}Hand"]
+        m[g("WRIST")] = hand
+        # Along the forearm, across the palm (thumb side forward) and down.
+        ax = hand - j[f"{s}LowerArm"]
+        ax = ax / np.linalg.norm(ax)
+        fwd = np.array([0.0, 0.0, 1.0]) - ax * ax[2]
+        fwd /= np.linalg.norm(fwd)
+        m[g("INDEX")] = j.get(f"{s}IndexProximal", hand + scale * (0.095 * ax + 0.03 * fwd))
+        m[g("PINKY")] = j.get(f"{s}LittleProximal", hand + scale * (0.08 * ax - 0.032 * fwd))
+        m[g("THUMB")] = j.get(f"{s}ThumbProximal", hand + scale * (0.055 * ax + 0.055 * fwd))
+        m[g("HIP")] = j[f"{s}UpperLeg"]
+        m[g("KNEE")] = j[f"{s}LowerLeg"]
+        foot = j[f"{s}Foot"]
+        m[g("ANKLE")] = foot
+        ground = 0.02 * scale
+        m[g("HEEL")] = (foot[0], ground, foot[2] - 0.06 * scale)
+        toes = j.get(f"{s}Toes")
+        if toes is not None:
+            m[g("FOOT_INDEX")] = (toes[0], ground, toes[2] + 0.07 * scale)
+        else:
+            m[g("FOOT_INDEX")] = (foot[0], ground, foot[2] + 0.2 * scale)
+    return m
+
+
+def _marker_bones(names: tuple[str, ...]) -> np.ndarray:
+    idx = {n: i for i, n in enumerate(names)}
+    mb = np.zeros(L.COUNT, dtype=np.int64)
+    for k in _HEAD_MARKERS:
+        mb[k] = idx["head"]
+    for s in ("left", "right"):
+        S = s.upper()
+        for lm, bone in (("SHOULDER", "UpperArm"), ("ELBOW", "LowerArm"), ("WRIST", "Hand"), ("INDEX", "Hand"),
+                         ("PINKY", "Hand"), ("THUMB", "Hand"), ("HIP", "UpperLeg"), ("KNEE", "LowerLeg"),
+                         ("ANKLE", "Foot"), ("HEEL", "Foot"), ("FOOT_INDEX", "Foot")):
+            mb[getattr(L, f"{S}_{lm}")] = idx[f"{s}{bone}"]
+    return mb
+
+
+def build_skeleton(joints: dict[str, np.ndarray | tuple], label: str = "avatar") -> Skeleton:
+    """A Skeleton from rest world positions of humanoid bones (VRM1 normalized, metres).
+
+    ``joints`` must hold the VRM-required bones; optional ones are used when present. Finger bones
+    only place the hand landmarks; they are not part of the solved skeleton.
+    """
+    j = {k: np.asarray(v, dtype=np.float64) for k, v in joints.items()}
+    missing = [n for n in ("hips", "spine", "head", "leftUpperArm", "leftLowerArm", "leftHand",
+                           "rightUpperArm", "rightLowerArm", "rightHand", "leftUpperLeg", "leftLowerLeg",
+                           "leftFoot", "rightUpperLeg", "rightLowerLeg", "rightFoot") if n not in j]
+    if missing:
+        raise ValueError(f"skeleton lacks required bones: {', '.join(missing)}")
+    from core.bones import SOLVED
+    names = tuple(b.name for b in BONES if b.name in j and b.name in SOLVED)
+    present = frozenset(names)
+    parents = np.array([names.index(p) if (p := effective_parent(n, present)) else -1 for n in names])
+    rest = np.stack([j[n] for n in names])
+    # Overall size from the foot → head height: some avatars put the hips oddly, never the head.
+    ground = min(j["leftFoot"][1], j["rightFoot"][1])
+    default_h = DEFAULT_JOINTS["head"][1] - DEFAULT_JOINTS["leftFoot"][1]
+    scale = float(np.clip((j["head"][1] - ground) / default_h, 0.1, 10.0))
+    return Skeleton(names, parents, rest, _marker_positions(j, scale), _marker_bones(names), label)
+
+
+def default_skeleton() -> Skeleton:
+    return build_skeleton(DEFAULT_JOINTS, label="default")
+
+
+def forward_kinematics(skel: Skeleton, local: np.ndarray, hips_position: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """World rotations ``(..., B, 4)`` and positions ``(..., B, 3)`` of normalized bones.
+
+    local: ``(..., B, 4)`` local rotations (identity = rest). hips_position: ``(..., 3)``.
+    """
+    local = np.asarray(local, dtype=np.float64)
+    rot = np.empty_like(local)
+    pos = np.empty(local.shape[:-1] + (3,))
+    offs = skel.rest_local
+    for b, p in enumerate(skel.parents):
+        if p < 0:
+            rot[..., b, :] = local[..., b, :]
+            pos[..., b, :] = hips_position
+        else:
+            rot[..., b, :] = quat.mul(rot[..., p, :], local[..., b, :])
+            pos[..., b, :] = pos[..., p, :] + quat.rotate(rot[..., p, :], offs[b])
+    return rot, pos
+
+
+def landmarks_from_world(skel: Skeleton, rot: np.ndarray, pos: np.ndarray) -> np.ndarray:
+    """Landmark positions ``(..., 33, 3)`` (VRM1 normalized) of a posed skeleton."""
+    mb = skel.marker_bone
+    rel = skel.markers - skel.rest[mb]
+    return pos[..., mb, :] + quat.rotate(rot[..., mb, :], rel)

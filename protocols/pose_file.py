@@ -1,0 +1,131 @@
+"""``*.pose.jsonl`` (CONTRACT.md): header + one solved frame per line, VRM1 normalized space.
+
+The same frame object, plus ``"type": "pose"``, is the WebSocket pose message.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, Iterator
+
+import numpy as np
+
+from core.bones import BY_NAME, POSE_MINIMUM
+from core.pose import Pose
+from protocols import FormatError
+from protocols.landmarks_file import ReadReport
+
+FORMAT = "posebridge.pose"
+VERSION = 1
+
+
+@dataclass
+class PoseHeader:
+    mirror: bool = False
+    avatar: str = "default"
+    extra: dict = field(default_factory=dict)
+
+    def to_json(self) -> dict:
+        d = {"format": FORMAT, "version": VERSION, "space": "vrm1-normalized",
+             "mirror": bool(self.mirror), "avatar": self.avatar}
+        d.update(self.extra)
+        return d
+
+
+def pose_to_json(pose: Pose) -> dict:
+    """The contract's frame object. Rotations rounded to 7 decimals (≈ 1e-5 degrees)."""
+    rots = {n: [round(float(v), 7) for v in pose.rotations[i]] for i, n in enumerate(pose.bones)}
+    return {"t": round(float(pose.t), 6), "tracked": bool(pose.tracked),
+            "hips_position": [round(float(v), 6) for v in pose.hips_position], "rotations": rots}
+
+
+def pose_from_json(obj) -> Pose:
+    if not isinstance(obj, dict):
+        raise ValueError("not a JSON object")
+    t = obj.get("t")
+    if not isinstance(t, (int, float)) or isinstance(t, bool) or not math.isfinite(t):
+        raise ValueError("missing or non-numeric 't'")
+    rots = obj.get("rotations")
+    if not isinstance(rots, dict):
+        raise ValueError("missing 'rotations'")
+    missing = [b for b in POSE_MINIMUM if b not in rots]
+    if missing:
+        raise ValueError(f"rotations lack {', '.join(missing)}")
+    names = tuple(n for n in rots if n in BY_NAME)
+    q = np.asarray([rots[n] for n in names], dtype=np.float64)
+    if q.shape != (len(names), 4) or not np.all(np.isfinite(q)):
+        raise ValueError("rotations must be finite [x, y, z, w] quaternions")
+    hp = np.asarray(obj.get("hips_position", [0.0, 0.0, 0.0]), dtype=np.float64)
+    if hp.shape != (3,) or not np.all(np.isfinite(hp)):
+        raise ValueError("hips_position must be 3 finite numbers")
+    return Pose(float(t), bool(obj.get("tracked", True)), names, q, hp)
+
+
+def read_pose_file(path, report: ReadReport | None = None) -> tuple[PoseHeader, list[Pose]]:
+    report = report if report is not None else ReadReport()
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
+    except UnicodeDecodeError:
+        raise FormatError(f"{path}: not a pose file: not UTF-8 text") from None
+    lines = text.split("\n")
+    try:
+        head = json.loads(lines[0])
+    except json.JSONDecodeError:
+        raise FormatError(f"{path}:1: not a pose file: the header is not JSON") from None
+    if not isinstance(head, dict) or head.get("format") != FORMAT:
+        raise FormatError(f"{path}:1: not a pose file: header lacks \"format\": \"{FORMAT}\"")
+    header = PoseHeader(bool(head.get("mirror", False)), str(head.get("avatar", "default")),
+                        {k: v for k, v in head.items() if k not in ("format", "version", "space", "mirror", "avatar")})
+    poses: list[Pose] = []
+    for n, line in enumerate(lines[1:], start=2):
+        if not line.strip():
+            continue
+        try:
+            poses.append(pose_from_json(json.loads(line)))
+        except json.JSONDecodeError as exc:
+            if n == len(lines) and not text.endswith("\n"):
+                report.truncated_tail = True
+            else:
+                report.skipped.append((n, f"not JSON ({exc.msg})"))
+        except ValueError as exc:
+            report.skipped.append((n, str(exc)))
+    return header, poses
+
+
+class PoseJournal:
+    """Appends poses to a ``.pose.jsonl``, flushed every frame."""
+
+    def __init__(self, path: str | os.PathLike, header: PoseHeader):
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._fh: IO[str] | None = open(self.path, "w", encoding="utf-8")
+        self._line(header.to_json())
+
+    def _line(self, obj: dict) -> None:
+        assert self._fh is not None
+        self._fh.write(json.dumps(obj, separators=(",", ":")) + "\n")
+        self._fh.flush()
+
+    def write(self, pose: Pose) -> None:
+        self._line(pose_to_json(pose))
+
+    def close(self) -> None:
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def iter_pose_lines(poses: list[Pose]) -> Iterator[str]:
+    for p in poses:
+        yield json.dumps(pose_to_json(p), separators=(",", ":"))

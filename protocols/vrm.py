@@ -1,0 +1,131 @@
+"""Read a VRM 0.x or 1.0 avatar: humanoid bone → node, rest transforms, and the rest Skeleton.
+
+glTF node transforms are read in the file's own space. The Skeleton is given in VRM1 normalized
+space: VRM 1.0 files already face +Z; VRM 0.x files face −Z and are turned with
+``core.frames.vrm0_to_vrm1_position``.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from core import quat
+from core.bones import BY_NAME
+from core.frames import vrm0_to_vrm1_position
+from core.skeleton import Skeleton, build_skeleton
+from protocols import FormatError
+from protocols.glb import Glb, read_glb
+
+#: VRM 0.x thumb names → VRM 1.0 (the thumb shifts one joint).
+VRM0_TO_VRM1 = {
+    "leftThumbProximal": "leftThumbMetacarpal", "leftThumbIntermediate": "leftThumbProximal",
+    "rightThumbProximal": "rightThumbMetacarpal", "rightThumbIntermediate": "rightThumbProximal",
+}
+VRM1_TO_VRM0 = {v: k for k, v in VRM0_TO_VRM1.items()}
+
+
+@dataclass
+class Avatar:
+    """A loaded VRM model.
+
+    version: 0 (VRM 0.x, faces −Z) or 1 (VRM 1.0, faces +Z).
+    bone_nodes: VRM 1.0 bone name → glTF node index.
+    node_world: ``(nodes, 4, 4)`` rest world matrices in the file's space.
+    local_rotation: ``(nodes, 4)`` rest local rotations ``[x, y, z, w]`` in the file's space.
+    parent: ``(nodes,)`` parent node index, −1 for scene roots.
+    skeleton: the rest skeleton in VRM1 normalized space.
+    """
+
+    path: str
+    glb: Glb
+    version: int
+    bone_nodes: dict[str, int]
+    node_world: np.ndarray
+    local_rotation: np.ndarray
+    parent: np.ndarray
+    skeleton: Skeleton
+
+    def world_rotation(self, node: int) -> np.ndarray:
+        return quat.from_matrix(self.node_world[node, :3, :3])
+
+
+def _node_local(node: dict) -> tuple[np.ndarray, np.ndarray]:
+    """(4×4 local matrix, rotation quaternion) of a glTF node."""
+    if "matrix" in node:
+        m = np.asarray(node["matrix"], dtype=np.float64).reshape(4, 4).T
+        r = m[:3, :3] / np.linalg.norm(m[:3, :3], axis=0)
+        return m, quat.from_matrix(r)
+    t = np.asarray(node.get("translation", [0, 0, 0]), dtype=np.float64)
+    q = quat.normalize(np.asarray(node.get("rotation", [0, 0, 0, 1]), dtype=np.float64))
+    s = np.asarray(node.get("scale", [1, 1, 1]), dtype=np.float64)
+    m = np.eye(4)
+    m[:3, :3] = quat.to_matrix(q) * s
+    m[:3, 3] = t
+    return m, q
+
+
+def node_transforms(gltf: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """World matrices, local rotations and parents of every node (rest pose, file space)."""
+    nodes = gltf.get("nodes", [])
+    n = len(nodes)
+    parent = np.full(n, -1, dtype=np.int64)
+    for i, nd in enumerate(nodes):
+        for c in nd.get("children", []):
+            if not (0 <= c < n) or parent[c] != -1:
+                raise FormatError(f"node {i} has an invalid or shared child {c}")
+            parent[c] = i
+    local = np.zeros((n, 4, 4))
+    lrot = np.zeros((n, 4))
+    for i, nd in enumerate(nodes):
+        local[i], lrot[i] = _node_local(nd)
+    world = np.full((n, 4, 4), np.nan)
+
+    def solve(i: int, depth: int = 0) -> np.ndarray:
+        if depth > n:
+            raise FormatError("node hierarchy has a cycle")
+        if np.isnan(world[i, 0, 0]):
+            world[i] = local[i] if parent[i] < 0 else solve(int(parent[i]), depth + 1) @ local[i]
+        return world[i]
+
+    for i in range(n):
+        solve(i)
+    return world, lrot, parent
+
+
+def humanoid_bones(gltf: dict, name: str = "avatar") -> tuple[int, dict[str, int]]:
+    """(VRM major version, VRM 1.0 bone name → node) from the VRM extension."""
+    ext = gltf.get("extensions", {})
+    n_nodes = len(gltf.get("nodes", []))
+    if "VRMC_vrm" in ext:
+        hb = ext["VRMC_vrm"].get("humanoid", {}).get("humanBones", {})
+        bones = {k: v.get("node") for k, v in hb.items() if isinstance(v, dict)}
+        version = 1
+    elif "VRM" in ext:
+        hb = ext["VRM"].get("humanoid", {}).get("humanBones", [])
+        bones = {VRM0_TO_VRM1.get(b.get("bone"), b.get("bone")): b.get("node") for b in hb if isinstance(b, dict)}
+        version = 0
+    else:
+        raise FormatError(f"{name}: not a VRM model (no VRMC_vrm or VRM extension)")
+    out = {}
+    for k, v in bones.items():
+        if k in BY_NAME and isinstance(v, int) and 0 <= v < n_nodes:
+            out[k] = v
+    return version, out
+
+
+def load_avatar(path: str | os.PathLike) -> Avatar:
+    """Load a .vrm file. Raises FormatError (one line) for anything unusable."""
+    glb = read_glb(path)
+    version, bones = humanoid_bones(glb.json, str(path))
+    world, lrot, parent = node_transforms(glb.json)
+    pos = {b: world[n, :3, 3] for b, n in bones.items()}
+    if version == 0:
+        pos = {b: vrm0_to_vrm1_position(p) for b, p in pos.items()}
+    try:
+        skel = build_skeleton(pos, label=Path(path).name)
+    except ValueError as exc:
+        raise FormatError(f"{path}: {exc}") from None
+    return Avatar(str(path), glb, version, bones, world, lrot, parent, skel)
