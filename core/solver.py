@@ -1,11 +1,39 @@
-"""PLACEHOLDER being replaced by the real solver (lead is writing it). Interface is final."""
+"""BlazePose landmarks → local rotations of VRM normalized bones.
+
+Frames: landmarks arrive in MediaPipe world (metres, y down) and are turned into VRM1 normalized
+space (``core.frames.mediapipe_to_vrm1``). Every bone rotation below is in VRM1 normalized space;
+outputs are *local* rotations (relative to the parent normalized bone, identity = T-pose).
+
+Method (two vectors, done right): a basis built from two landmark vectors is an absolute frame,
+so a bone's world rotation is ``B(now) · B(rest)⁻¹`` with ``B(rest)`` the same construction on the
+avatar's rest landmarks (``Skeleton.markers``); ``q_local = q_parent_world⁻¹ · q_world``.
+
+- Hips: hip line + mid-hip→mid-shoulder. The top of the torso: shoulder line + the same up vector;
+  the rotation between them is shared equally by spine, chest and upperChest.
+- Neck/head: ear line + ears→(nose, eyes), shared between neck and head.
+- Arms and legs: the upper bone's direction comes from its two joints and its roll from the hinge
+  plane (elbow: shoulder-elbow-wrist; knee: hip-knee-ankle). The lower bone is a pure hinge about
+  its rest hinge axis, clamped to [0°, max]. Forearm twist comes from the hand basis and goes to the
+  lower arm, never into the elbow; the hand keeps the remaining swing. Feet from ankle, heel, toe.
+- Roll continuity: as a limb straightens (hinge plane undefined) the roll reference blends smoothly
+  to the previous frame's, carried along by the minimal rotation between the bone's directions
+  (parallel transport). The first frame starts from the parent's rest hinge axis.
+- Low visibility: a bone holds its last good local rotation, then eases to rest.
+- Quaternion signs are continuous over time (dot ≥ 0 with the previous frame).
+
+The same array code serves the live path (``Solver.solve``, one frame) and the offline batch path
+(``solve_batch``), so both give the same numbers.
+"""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
+from core import landmarks as L
 from core import quat
+from core.filters import OneEuroFilter, smoothstep
+from core.frames import mediapipe_to_vrm1
 from core.landmarks import LandmarkFrame
 from core.pose import Pose
 from core.skeleton import Skeleton
@@ -13,33 +41,364 @@ from core.skeleton import Skeleton
 
 @dataclass
 class SolverConfig:
+    """Solver settings. Angles in degrees, times in seconds."""
+
     mirror: bool = False
     smoothing: bool = True
-    min_cutoff: float = 0.1
-    beta: float = 40.0
+    # One Euro on the world landmarks. MediaPipe smooths its own output with (0.1 Hz, 40); on raw
+    # landmarks with ~2 cm noise (0.5 Hz, 5) halves the jitter for little lag (tests/test_solver.py).
+    min_cutoff: float = 0.5
+    beta: float = 5.0
     d_cutoff: float = 1.0
-    grounding: bool = True
+    grounding: bool = True    # lowest foot on y = 0
     visibility_threshold: float = 0.5
-    hold_seconds: float = 0.5
-    ease_seconds: float = 1.0
+    hold_seconds: float = 0.5     # low visibility: hold the last good rotation this long…
+    ease_seconds: float = 1.0     # …then ease to rest over this long
+    roll_blend_deg: tuple[float, float] = (2.0, 10.0)  # hinge angle range where roll blends in
+    elbow_max_deg: float = 160.0
+    knee_max_deg: float = 160.0
+    neck_share: float = 0.4
+
+
+# ---------------------------------------------------------------------------------------------
+# Bases from landmark points. Each takes points (..., 33, 3) and returns (primary, secondary).
+
+def _mid(p: np.ndarray, a: int, b: int) -> np.ndarray:
+    return 0.5 * (p[..., a, :] + p[..., b, :])
+
+
+def _basis_vectors(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Primary and secondary vectors ``(..., 7, 3)`` for hips, torso top, head, hands, feet."""
+    mid_hip = _mid(p, L.LEFT_HIP, L.RIGHT_HIP)
+    up = _mid(p, L.LEFT_SHOULDER, L.RIGHT_SHOULDER) - mid_hip
+    mid_ear = _mid(p, L.LEFT_EAR, L.RIGHT_EAR)
+    face = (p[..., L.NOSE, :] + p[..., L.LEFT_EYE, :] + p[..., L.RIGHT_EYE, :]) / 3.0 - mid_ear
+    prim = [p[..., L.LEFT_HIP, :] - p[..., L.RIGHT_HIP, :],
+            p[..., L.LEFT_SHOULDER, :] - p[..., L.RIGHT_SHOULDER, :],
+            p[..., L.LEFT_EAR, :] - p[..., L.RIGHT_EAR, :]]
+    sec = [up, up, face]
+    for w, i, k in ((L.LEFT_WRIST, L.LEFT_INDEX, L.LEFT_PINKY), (L.RIGHT_WRIST, L.RIGHT_INDEX, L.RIGHT_PINKY)):
+        prim.append(_mid(p, i, k) - p[..., w, :])
+        sec.append(p[..., i, :] - p[..., k, :])
+    for a, h, t in ((L.LEFT_ANKLE, L.LEFT_HEEL, L.LEFT_FOOT_INDEX), (L.RIGHT_ANKLE, L.RIGHT_HEEL, L.RIGHT_FOOT_INDEX)):
+        prim.append(p[..., t, :] - p[..., h, :])
+        sec.append(p[..., a, :] - p[..., h, :])
+    return np.stack(prim, axis=-2), np.stack(sec, axis=-2)
+
+
+_B_HIPS, _B_TOP, _B_HEAD, _B_LHAND, _B_RHAND, _B_LFOOT, _B_RFOOT = range(7)
+
+#: Limbs: (side, upper, lower, end bone, joints a→b→c, hinge axis at rest).
+_LIMBS = (
+    ("left", "UpperArm", "LowerArm", "Hand", (L.LEFT_SHOULDER, L.LEFT_ELBOW, L.LEFT_WRIST), (0.0, -1.0, 0.0)),
+    ("right", "UpperArm", "LowerArm", "Hand", (L.RIGHT_SHOULDER, L.RIGHT_ELBOW, L.RIGHT_WRIST), (0.0, 1.0, 0.0)),
+    ("left", "UpperLeg", "LowerLeg", "Foot", (L.LEFT_HIP, L.LEFT_KNEE, L.LEFT_ANKLE), (1.0, 0.0, 0.0)),
+    ("right", "UpperLeg", "LowerLeg", "Foot", (L.RIGHT_HIP, L.RIGHT_KNEE, L.RIGHT_ANKLE), (1.0, 0.0, 0.0)),
+)
+_LIMB_A = np.array([lm[4][0] for lm in _LIMBS])
+_LIMB_B = np.array([lm[4][1] for lm in _LIMBS])
+_LIMB_C = np.array([lm[4][2] for lm in _LIMBS])
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
+
+
+def _frame_matrix(primary: np.ndarray, secondary: np.ndarray) -> np.ndarray:
+    """Orthonormal frames ``(..., 3, 3)``, columns (e1 ∥ primary, e2 ⊥ e1 toward secondary, e1×e2)."""
+    e1 = _unit(primary)
+    e2 = _unit(secondary - np.sum(secondary * e1, -1, keepdims=True) * e1)
+    return np.stack((e1, e2, np.cross(e1, e2)), axis=-1)
+
+
+def _transport(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Rotation matrices ``(..., 3, 3)`` of the minimal rotation taking unit ``a`` to unit ``b``."""
+    v = np.cross(a, b)
+    c = np.sum(a * b, -1)[..., None, None]
+    vx = np.zeros(v.shape[:-1] + (3, 3))
+    vx[..., 0, 1], vx[..., 0, 2], vx[..., 1, 2] = -v[..., 2], v[..., 1], -v[..., 0]
+    vx[..., 1, 0], vx[..., 2, 0], vx[..., 2, 1] = v[..., 2], -v[..., 1], v[..., 0]
+    return np.eye(3) + vx + (vx @ vx) / np.maximum(1.0 + c, 1e-6)
+
+
+def _affine_scan(A: np.ndarray, b: np.ndarray, r0: np.ndarray) -> np.ndarray:
+    """``r_t = A_t r_{t−1} + b_t`` for t = 0…N−1 along axis 0, from ``r_{−1} = r0``.
+
+    A log-depth prefix scan of affine maps, so the recurrence costs O(log N) array passes.
+    """
+    A = A.copy()
+    b = b.copy()
+    n = A.shape[0]
+    s = 1
+    while s < n:
+        b[s:] = np.einsum("...ij,...j->...i", A[s:], b[:-s]) + b[s:]
+        A[s:] = A[s:] @ A[:-s]
+        s *= 2
+    return np.einsum("...ij,...j->...i", A, r0) + b
+
+
+# ---------------------------------------------------------------------------------------------
+
+@dataclass
+class _Rig:
+    """Everything the solver precomputes from the rest skeleton."""
+
+    skel: Skeleton
+    rest_frames: np.ndarray        # (7, 3, 3) rest bases of hips, top, head, hands, feet
+    limb_u0: np.ndarray            # (4, 3) rest upper-bone directions
+    limb_f0: np.ndarray            # (4, 3) rest lower-bone directions
+    limb_h: np.ndarray             # (4, 3) rest hinge axes (⊥ u0)
+    limb_hinge: np.ndarray         # (4, 3) hinge axes used for the lower bone (⊥ f0)
+    limb_rest_frames: np.ndarray   # (4, 3, 3)
+    torso: list[int]               # indices of spine, chest, upperChest present
+    neck: int | None
+    head: int
+    shoulders: list[int]
+    limb_bones: np.ndarray         # (4, 3) indices of upper, lower, end bones
+    toes: list[int]
+    groups: list[np.ndarray]       # per bone: landmark indices whose visibility gates it
+    leg_chain: float               # hip→knee→ankle, rest, metres
+    ground_offset: float           # rest height of the heel landmarks above y = 0
+
+
+def _build_rig(skel: Skeleton) -> _Rig:
+    ix = skel.index
+    m = skel.markers
+    prim, sec = _basis_vectors(m)
+    rest_frames = _frame_matrix(prim, sec)
+    u0 = _unit(m[_LIMB_B] - m[_LIMB_A])
+    f0 = _unit(m[_LIMB_C] - m[_LIMB_B])
+    h = np.array([lm[5] for lm in _LIMBS])
+    h = _unit(h - np.sum(h * u0, -1, keepdims=True) * u0)
+    hinge = _unit(h - np.sum(h * f0, -1, keepdims=True) * f0)
+    limb_bones = np.array([[ix[s + a], ix[s + b], ix[s + c]] for s, a, b, c, _, _ in _LIMBS])
+    torso = [ix[n] for n in ("spine", "chest", "upperChest") if n in ix]
+    groups: list[np.ndarray] = [np.zeros(0, dtype=int)] * len(skel.names)
+    trunk = [L.LEFT_HIP, L.RIGHT_HIP, L.LEFT_SHOULDER, L.RIGHT_SHOULDER]
+    face = [L.LEFT_EAR, L.RIGHT_EAR, L.NOSE, L.LEFT_EYE, L.RIGHT_EYE]
+    for n, i in ix.items():
+        if n in ("hips", "spine", "chest", "upperChest"):
+            groups[i] = np.array(trunk)
+        elif n in ("neck", "head"):
+            groups[i] = np.array(trunk + face)
+    for k, (s, a, b, c, (ja, jb, jc), _) in enumerate(_LIMBS):
+        end = (L.INDEX[f"{s}_index"], L.INDEX[f"{s}_pinky"]) if c == "Hand" else \
+            (L.INDEX[f"{s}_heel"], L.INDEX[f"{s}_foot_index"])
+        groups[ix[s + a]] = np.array([ja, jb])
+        groups[ix[s + b]] = np.array([jb, jc])
+        groups[ix[s + c]] = np.array([jc, *end])
+    legs = [np.linalg.norm(m[L.LEFT_KNEE] - m[L.LEFT_HIP]) + np.linalg.norm(m[L.LEFT_ANKLE] - m[L.LEFT_KNEE]),
+            np.linalg.norm(m[L.RIGHT_KNEE] - m[L.RIGHT_HIP]) + np.linalg.norm(m[L.RIGHT_ANKLE] - m[L.RIGHT_KNEE])]
+    return _Rig(
+        skel=skel, rest_frames=rest_frames, limb_u0=u0, limb_f0=f0, limb_h=h, limb_hinge=hinge,
+        limb_rest_frames=_frame_matrix(u0, h), torso=torso, neck=ix.get("neck"), head=ix["head"],
+        shoulders=[ix[n] for n in ("leftShoulder", "rightShoulder") if n in ix], limb_bones=limb_bones,
+        toes=[ix[n] for n in ("leftToes", "rightToes") if n in ix], groups=groups,
+        leg_chain=float(np.mean(legs)),
+        ground_offset=float(np.mean(m[[L.LEFT_HEEL, L.RIGHT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_FOOT_INDEX], 1])),
+    )
+
+
+@dataclass
+class _State:
+    """What the solve carries from one frame to the next."""
+
+    prev_u: np.ndarray | None = None      # (4, 3) last upper-bone directions
+    roll: np.ndarray | None = None        # (4, 3) roll reference vectors (world)
+    last_good: np.ndarray | None = None   # (B, 4) last well-seen local rotations
+    t_good: np.ndarray | None = None      # (B,) their times
+    prev_out: np.ndarray | None = None    # (B, 4) last output, for sign continuity
+    prev_hips: np.ndarray | None = None   # (3,) last hips position
+    filt: OneEuroFilter | None = None
+
+
+def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np.ndarray,
+           tracked: np.ndarray, st: _State) -> tuple[np.ndarray, np.ndarray]:
+    """Solve N frames in order. pts (N, 33, 3) VRM1 normalized; vis (N, 33); tracked (N,).
+
+    Untracked frames may hold anything finite in ``pts``. Returns local rotations (N, B, 4) and
+    hips positions (N, 3); updates ``st``.
+    """
+    skel = rig.skel
+    N, B = len(t), len(skel.names)
+    ident = quat.identity()
+
+    # Absolute frames → world rotations.
+    prim, sec = _basis_vectors(pts)
+    R = _frame_matrix(prim, sec) @ np.swapaxes(rig.rest_frames, -1, -2)
+    qw = quat.from_matrix(R)                                      # (N, 7, 4)
+    q_hips, q_top, q_head = qw[:, _B_HIPS], qw[:, _B_TOP], qw[:, _B_HEAD]
+    local = np.empty((N, B, 4))
+    local[:] = ident
+    local[:, 0] = q_hips
+    q_rel = quat.mul(quat.conj(q_hips), q_top)
+    if rig.torso:
+        share = quat.power(q_rel, 1.0 / len(rig.torso))
+        for i in rig.torso:
+            local[:, i] = share
+    q_rel = quat.mul(quat.conj(q_top), q_head)
+    if rig.neck is not None:
+        local[:, rig.neck] = quat.power(q_rel, cfg.neck_share)
+        local[:, rig.head] = quat.power(q_rel, 1.0 - cfg.neck_share)
+    else:
+        local[:, rig.head] = q_rel
+
+    # Limbs: directions, hinge planes, roll references.
+    vis_ok = (vis >= cfg.visibility_threshold) & tracked[:, None]
+    u = _unit(pts[:, _LIMB_B] - pts[:, _LIMB_A])                   # (N, 4, 3)
+    f = _unit(pts[:, _LIMB_C] - pts[:, _LIMB_B])
+    valid = vis_ok[:, _LIMB_A] & vis_ok[:, _LIMB_B]
+    plane_ok = valid & vis_ok[:, _LIMB_C]
+    if not valid.all():
+        # Hold the last seen direction through gaps so the transport below is identity there.
+        last = np.maximum.accumulate(np.where(valid, np.arange(N)[:, None], -1), axis=0)
+        start = st.prev_u if st.prev_u is not None else \
+            quat.rotate(np.stack([q_top[0], q_top[0], q_hips[0], q_hips[0]]), rig.limb_u0)
+        u = np.where((last >= 0)[..., None], u[np.maximum(last, 0), np.arange(4)], start)
+    parent_q = np.stack((q_top, q_top, q_hips, q_hips), axis=1)  # (N, 4, 4)
+    body_ref = quat.rotate(parent_q, rig.limb_h)                 # first-frame / fallback roll
+    cross = np.cross(u, f)
+    s = np.linalg.norm(cross, axis=-1)
+    n = cross / np.maximum(s, 1e-12)[..., None]
+    # Knees cannot roll the thigh by 180°: a plane normal against the hips' lateral axis is a
+    # hyperextended knee, not a flipped leg.
+    flip = np.sum(n[:, 2:] * body_ref[:, 2:], -1) < 0
+    n[:, 2:] = np.where(flip[..., None], -n[:, 2:], n[:, 2:])
+    lo, hi = np.sin(np.radians(cfg.roll_blend_deg))
+    w = smoothstep(s, lo, hi) * plane_ok
+    prev_u = st.prev_u if st.prev_u is not None else u[0]
+    u_prev = np.concatenate((prev_u[None], u[:-1]), axis=0)
+    A = (1.0 - w)[..., None, None] * _transport(u_prev, u)
+    b = w[..., None] * n
+    r0 = st.roll if st.roll is not None else body_ref[0]
+    if N == 1:
+        r = (np.einsum("lij,lj->li", A[0], r0) + b[0])[None]
+    else:
+        r = _affine_scan(A, b, r0)
+    st.prev_u, st.roll = u[-1].copy(), r[-1].copy()
+    r_perp = r - np.sum(r * u, -1, keepdims=True) * u
+    weak = np.linalg.norm(r_perp, axis=-1) < 1e-6
+    if weak.any():
+        r_perp = np.where(weak[..., None], body_ref - np.sum(body_ref * u, -1, keepdims=True) * u, r_perp)
+    R_up = _frame_matrix(u, r_perp) @ np.swapaxes(rig.limb_rest_frames, -1, -2)
+    q_up = quat.from_matrix(R_up)                                # (N, 4, 4) world
+    # Hinge angle of the lower bone in the upper bone's frame.
+    f_l = quat.rotate(quat.conj(q_up), f)
+    f0 = rig.limb_f0
+    ang = np.arctan2(np.sum(rig.limb_hinge * np.cross(f0, f_l), -1), np.sum(f0 * f_l, -1))
+    max_ang = np.radians([cfg.elbow_max_deg] * 2 + [cfg.knee_max_deg] * 2)
+    ang = np.clip(ang, 0.0, max_ang)
+    q_hinge = quat.from_axis_angle(rig.limb_hinge, ang)
+    q_low = quat.mul(q_up, q_hinge)
+    q_end = qw[:, [_B_LHAND, _B_RHAND, _B_LFOOT, _B_RFOOT]]
+    q_end_rel = quat.mul(quat.conj(q_low), q_end)
+    up_i, low_i, end_i = rig.limb_bones.T
+    local[:, up_i] = quat.mul(quat.conj(parent_q), q_up)
+    twist, swing = quat.swing_twist(q_end_rel[:, :2], f0[:2])
+    local[:, low_i[:2]] = quat.mul(q_hinge[:, :2], twist)
+    local[:, end_i[:2]] = swing
+    local[:, low_i[2:]] = q_hinge[:, 2:]
+    local[:, end_i[2:]] = q_end_rel[:, 2:]
+
+    # Low visibility: hold the last good local rotation, then ease to rest.
+    good = np.stack([vis_ok[:, g].all(axis=1) if len(g) else tracked for g in rig.groups], axis=1)  # (N, B)
+    if st.last_good is None:
+        st.last_good, st.t_good = quat.identity((B,)), np.full(B, -np.inf)
+    if not good.all():
+        idx = np.maximum.accumulate(np.where(good, np.arange(N)[:, None], -1), axis=0)
+        cols = np.arange(B)
+        have = idx >= 0
+        held = np.where(have[..., None], local[np.maximum(idx, 0), cols], st.last_good)
+        t_held = np.where(have, t[np.maximum(idx, 0)], st.t_good)
+        e = smoothstep(t[:, None] - t_held, cfg.hold_seconds, cfg.hold_seconds + cfg.ease_seconds)
+        eased = quat.power(held, 1.0 - e)
+        local = np.where(good[..., None], local, eased)
+        st.last_good = held[-1].copy()
+        st.t_good = t_held[-1].copy()
+        st.last_good[good[-1]] = local[-1, good[-1]]
+        st.t_good[good[-1]] = t[-1]
+    else:
+        st.last_good, st.t_good = local[-1].copy(), np.full(B, t[-1])
+
+    local = quat.make_continuous(local, st.prev_out)
+    st.prev_out = local[-1].copy()
+
+    # Hips position: rest height, or the lowest visible foot landmark put on the ground.
+    hips = np.tile(skel.rest[0], (N, 1))
+    if cfg.grounding:
+        legs = (np.linalg.norm(pts[:, _LIMB_B[2:]] - pts[:, _LIMB_A[2:]], axis=-1)
+                + np.linalg.norm(pts[:, _LIMB_C[2:]] - pts[:, _LIMB_B[2:]], axis=-1))   # (N, 2)
+        legs_ok = valid[:, 2:] & vis_ok[:, _LIMB_C[2:]]
+        feet = [L.LEFT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_HEEL, L.RIGHT_FOOT_INDEX]
+        mid_hip = _mid(pts, L.LEFT_HIP, L.RIGHT_HIP)
+        fy = np.where(vis_ok[:, feet], pts[:, feet, 1] - mid_hip[:, None, 1], np.inf).min(axis=1)
+        person_leg = np.where(legs_ok, legs, np.nan)
+        have = np.isfinite(fy) & legs_ok.any(axis=1)
+        scale = rig.leg_chain / np.where(have, np.nanmean(np.where(have[:, None], person_leg, 1.0), axis=1), 1.0)
+        hips[:, 1] = np.where(have, -fy * scale + rig.ground_offset, skel.rest[0, 1])
+    st.prev_hips = hips[-1].copy()
+    return local, hips
 
 
 class Solver:
-    """Live path: one frame at a time, keeping roll/sign continuity and filter state."""
+    """Live path: one frame at a time, keeping roll and sign continuity and the filter state."""
 
     def __init__(self, skeleton: Skeleton, config: SolverConfig | None = None):
         self.skeleton = skeleton
         self.config = config or SolverConfig()
+        self._rig = _build_rig(skeleton)
+        self.reset()
 
     def reset(self) -> None:
-        pass
+        c = self.config
+        self._state = _State(filt=OneEuroFilter(c.min_cutoff, c.beta, c.d_cutoff) if c.smoothing else None)
+        self._last_pts: np.ndarray | None = None
+
+    def _prepare(self, frames: list[LandmarkFrame]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        n = len(frames)
+        t = np.fromiter((f.t for f in frames), dtype=np.float64, count=n)
+        tracked = np.fromiter((f.world is not None for f in frames), dtype=bool, count=n)
+        rows = np.empty((n, L.COUNT, 5))
+        for i, f in enumerate(frames):
+            rows[i] = f.world if f.world is not None else 0.0
+        pts = mediapipe_to_vrm1(rows, self.config.mirror)
+        vis = rows[:, :, 3]
+        if self.config.mirror:
+            vis = vis[:, L.MIRROR]
+        return t, pts, vis, tracked
+
+    def _filter(self, t: np.ndarray, pts: np.ndarray, tracked: np.ndarray) -> np.ndarray:
+        filt = self._state.filt
+        last = self._last_pts
+        out = pts.copy()
+        for i in range(len(t)):
+            if tracked[i]:
+                last = filt(float(t[i]), pts[i]) if filt is not None else pts[i]
+                out[i] = last
+            elif last is not None:
+                out[i] = last
+        self._last_pts = last
+        return out
+
+    def solve_arrays(self, t: np.ndarray, pts: np.ndarray, vis: np.ndarray, tracked: np.ndarray
+                     ) -> tuple[np.ndarray, np.ndarray]:
+        """Frames as arrays (VRM1 normalized points, see ``_solve``) → (local (N,B,4), hips (N,3))."""
+        if self.config.smoothing or not tracked.all():
+            pts = self._filter(t, pts, tracked)
+        return _solve(self._rig, self.config, t, pts, vis, tracked, self._state)
+
+    def solve_many(self, frames: list[LandmarkFrame]) -> list[Pose]:
+        if not frames:
+            return []
+        t, pts, vis, tracked = self._prepare(frames)
+        local, hips = self.solve_arrays(t, pts, vis, tracked)
+        names = self.skeleton.names
+        return [Pose(float(t[i]), bool(tracked[i]), names, local[i], hips[i]) for i in range(len(frames))]
 
     def solve(self, frame: LandmarkFrame) -> Pose:
-        s = self.skeleton
-        return Pose(frame.t, frame.world is not None, s.names, quat.identity((len(s.names),)), s.rest[0].copy())
+        return self.solve_many([frame])[0]
 
 
 def solve_batch(frames: list[LandmarkFrame], skeleton: Skeleton, config: SolverConfig | None = None) -> list[Pose]:
     """Offline path: the same result as feeding ``Solver.solve`` frame by frame."""
-    solver = Solver(skeleton, config)
-    return [solver.solve(f) for f in frames]
+    return Solver(skeleton, config).solve_many(frames)

@@ -1,0 +1,138 @@
+"""``posebridge convert INPUT -o OUTPUT``: landmarks, poses and animation files, by suffix.
+
+INPUT: a ``*.landmarks.jsonl``, a MediaPipe-style JSON array (with ``--fps``), a ``*.pose.jsonl``
+(to rebuild a recording, e.g. after a crash), or a video / image / folder of images (inference).
+OUTPUT: ``.landmarks.jsonl``, ``.pose.jsonl``, ``.vrma``, ``.vrm`` (needs ``--avatar``), ``.bvh``.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from bridge.avatars import resolve
+from bridge.cli import UserError
+from core.landmarks import LandmarkFrame
+from core.pose import Pose
+from core.skeleton import Skeleton
+from core.solver import SolverConfig, solve_batch
+from protocols.landmarks_file import LandmarkHeader, LandmarkJournal, ReadReport, load_landmarks
+from protocols.pose_file import PoseHeader, PoseJournal, read_pose_file
+
+OUTPUTS = (".landmarks.jsonl", ".pose.jsonl", ".vrma", ".vrm", ".bvh")
+LANDMARK_INPUTS = (".landmarks.jsonl", ".jsonl", ".json")
+MAX_WARNINGS = 20
+
+
+def add_convert_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("input", help="landmark file, JSON landmark array, pose file, video, image or image folder")
+    p.add_argument("-o", "--output", required=True, help="output file: " + ", ".join(OUTPUTS))
+    p.add_argument("--avatar", help="VRM 0.x/1.0 avatar whose skeleton to solve for (required for .vrm output)")
+    p.add_argument("--mirror", action="store_true", help="make the avatar the person's mirror image")
+    p.add_argument("--no-smoothing", action="store_true", help="turn every temporal filter off")
+    p.add_argument("--no-grounding", action="store_true", help="keep the hips at rest height instead of on the feet")
+    p.add_argument("--fps", type=float, help="frame rate of a JSON landmark array or image folder; resampling rate for .vrma/.vrm")
+    p.add_argument("--tolerance", type=float, metavar="DEG", help="keyframe reduction bound for .vrma/.vrm, degrees")
+    p.add_argument("--mode", choices=("image", "video"), default="video", help="inference mode for video input")
+    p.add_argument("--provider", default="cpu", help="onnxruntime execution provider (cpu, cuda, coreml, directml)")
+    p.add_argument("--threads", type=int, help="inference threads")
+
+
+def _suffix(path: str, choices: tuple[str, ...]) -> str | None:
+    low = path.lower()
+    return next((s for s in choices if low.endswith(s)), None)
+
+
+def _warn(report: ReadReport, path: str) -> None:
+    lines = report.lines(path)
+    for line in lines[:MAX_WARNINGS]:
+        print(f"posebridge: warning: {line}", file=sys.stderr)
+    if len(lines) > MAX_WARNINGS:
+        print(f"posebridge: warning: {len(lines) - MAX_WARNINGS} more skipped lines in {path}", file=sys.stderr)
+
+
+def _infer(args, skeleton_needed: bool) -> tuple[LandmarkHeader, list[LandmarkFrame]]:
+    try:
+        from bridge.inference import PoseEstimator
+        from bridge.inference.sources import open_frame_source
+    except ImportError as exc:  # pragma: no cover - only without the inference package
+        raise UserError(f"pose inference is not available: {exc}") from None
+    est = PoseEstimator(mode=args.mode, threads=args.threads, provider=args.provider, smooth=not args.no_smoothing)
+    try:
+        frames = [est.process(img, t) for t, img in open_frame_source(args.input, args.fps)]
+    finally:
+        est.close()
+    if not frames:
+        raise UserError(f"{args.input}: no frames could be read")
+    return LandmarkHeader(fps=args.fps, source=Path(args.input).name), frames
+
+
+def write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: PoseHeader,
+                fps: float | None = None, tolerance: float | None = None) -> None:
+    """Write solved poses to any pose-level output by its suffix."""
+    kind = _suffix(path, OUTPUTS)
+    if kind == ".pose.jsonl":
+        with PoseJournal(path, header) as j:
+            for p in poses:
+                j.write(p)
+    elif kind == ".vrma":
+        from protocols.vrma import write_vrma
+        write_vrma(path, poses, skel, fps=fps, tolerance_deg=tolerance)
+    elif kind == ".vrm":
+        if avatar is None:
+            raise UserError(".vrm output needs --avatar FILE.vrm (the model to bake the motion into)")
+        from protocols.vrm_bake import write_baked_vrm
+        write_baked_vrm(path, avatar, poses, fps=fps)
+    elif kind == ".bvh":
+        from protocols.bvh import write_bvh
+        write_bvh(path, poses, skel)
+    else:
+        raise UserError(f"{path}: unknown output type; use one of {', '.join(OUTPUTS)}")
+
+
+def convert_main(args: argparse.Namespace) -> int:
+    out_kind = _suffix(args.output, OUTPUTS)
+    if out_kind is None:
+        raise UserError(f"{args.output}: unknown output type; use one of {', '.join(OUTPUTS)}")
+    if out_kind == ".vrm" and not args.avatar:
+        raise UserError(".vrm output needs --avatar FILE.vrm (the model to bake the motion into)")
+    inp = args.input
+    if not Path(inp).exists() and not inp.startswith("camera:"):
+        raise UserError(f"{inp}: no such file or folder")
+    skel, avatar = resolve(args.avatar)
+    report = ReadReport()
+
+    if inp.lower().endswith(".pose.jsonl"):
+        if out_kind == ".landmarks.jsonl":
+            raise UserError("a pose file holds no landmarks: it cannot become a .landmarks.jsonl")
+        header, poses = read_pose_file(inp, report)
+        _warn(report, inp)
+        if not poses:
+            raise UserError(f"{inp}: no usable frames")
+        write_poses(args.output, poses, skel, avatar, header, args.fps, args.tolerance)
+        print(f"posebridge: wrote {args.output} ({len(poses)} frames)", file=sys.stderr)
+        return 0
+
+    if _suffix(inp, LANDMARK_INPUTS):
+        lheader, frames = load_landmarks(inp, args.fps, report)
+        _warn(report, inp)
+    else:
+        if out_kind == ".landmarks.jsonl":
+            from bridge.inference.cli import convert_to_landmarks
+            return convert_to_landmarks(inp, args.output, mode=args.mode, fps=args.fps)
+        lheader, frames = _infer(args, True)
+    if not frames:
+        raise UserError(f"{inp}: no usable frames")
+
+    if out_kind == ".landmarks.jsonl":
+        with LandmarkJournal(args.output, lheader) as j:
+            for f in frames:
+                j.write(f)
+    else:
+        cfg = SolverConfig(mirror=args.mirror, smoothing=not args.no_smoothing, grounding=not args.no_grounding)
+        poses = solve_batch(frames, skel, cfg)
+        header = PoseHeader(mirror=args.mirror, avatar=Path(args.avatar).name if args.avatar else "default",
+                            extra={"source": lheader.source} if lheader.source else {})
+        write_poses(args.output, poses, skel, avatar, header, args.fps, args.tolerance)
+    print(f"posebridge: wrote {args.output} ({len(frames)} frames)", file=sys.stderr)
+    return 0

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# posebridge's two entry points for a fresh machine with Python 3.11+:
+#   ./dev.sh run  [posebridge run flags]   set up, then run the bridge (no camera: replays the sample)
+#   ./dev.sh test [pytest args]            set up (incl. test tools), then run the test suite
+set -euo pipefail
+cd "$(dirname "$0")"
+PYTHON=${PYTHON:-python3}
+
+setup_python() {
+  if [ ! -x .venv/bin/python ]; then
+    "$PYTHON" -m venv .venv
+    .venv/bin/python -m pip install -q --upgrade pip
+  fi
+  .venv/bin/python -m pip install -q -e '.[test]'
+}
+
+setup_node() {
+  # three, three-vrm (the viewer), three-vrm-animation and gltf-validator (tests): from npm, no CDN.
+  if [ -f package.json ]; then
+    if [ ! -d node_modules ] || [ package-lock.json -nt node_modules ]; then
+      npm ci --no-audit --no-fund --loglevel=error
+      touch node_modules
+    fi
+  fi
+}
+
+setup_system_test_tools() {
+  # Debian chromium (viewer tests, driven by playwright) and liblo-tools (oscdump, an independent OSC parser).
+  local need=()
+  command -v chromium >/dev/null 2>&1 || need+=(chromium)
+  command -v oscdump >/dev/null 2>&1 || need+=(liblo-tools)
+  if [ ${#need[@]} -gt 0 ]; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+      apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
+    else
+      echo "dev.sh: please install ${need[*]} (e.g. sudo apt-get install -y ${need[*]}); the tests that need them will be skipped" >&2
+    fi
+  fi
+}
+
+cmd=${1:-}
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  run)
+    setup_python
+    setup_node
+    exec .venv/bin/posebridge run "$@"
+    ;;
+  test)
+    setup_python
+    setup_node
+    setup_system_test_tools
+    .venv/bin/posebridge models install
+    exec .venv/bin/python -m pytest "$@"
+    ;;
+  *)
+    echo "usage: ./dev.sh run [posebridge run flags] | ./dev.sh test [pytest args]" >&2
+    exit 2
+    ;;
+esac
