@@ -7,11 +7,10 @@ from __future__ import annotations
 import argparse
 import sys
 
+from bridge.errors import UserError
 from protocols import FormatError
 
-
-class UserError(Exception):
-    """A problem with the user's input or setup; ``str()`` is the one line shown."""
+__all__ = ["main", "UserError"]
 
 
 def _run(argv: list[str]) -> int:

@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 from bridge.avatars import resolve
-from bridge.cli import UserError
+from bridge.errors import UserError
 from core.landmarks import LandmarkFrame
 from core.pose import Pose
 from core.skeleton import Skeleton

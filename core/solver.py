@@ -208,7 +208,8 @@ class _State:
     last_good: np.ndarray | None = None   # (B, 4) last well-seen local rotations
     t_good: np.ndarray | None = None      # (B,) their times
     prev_out: np.ndarray | None = None    # (B, 4) last output, for sign continuity
-    prev_hips: np.ndarray | None = None   # (3,) last hips position
+    hips_y: float = 0.0                   # last grounded hips height…
+    t_hips: float = -np.inf               # …and its time
     filt: OneEuroFilter | None = None
 
 
@@ -335,8 +336,17 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
         person_leg = np.where(legs_ok, legs, np.nan)
         have = np.isfinite(fy) & legs_ok.any(axis=1)
         scale = rig.leg_chain / np.where(have, np.nanmean(np.where(have[:, None], person_leg, 1.0), axis=1), 1.0)
-        hips[:, 1] = np.where(have, -fy * scale + rig.ground_offset, skel.rest[0, 1])
-    st.prev_hips = hips[-1].copy()
+        # The hips bone sits above the hip joints' midpoint; carry that offset with the pelvis.
+        above = quat.rotate(q_hips, skel.rest[0] - 0.5 * (skel.markers[L.LEFT_HIP] + skel.markers[L.RIGHT_HIP]))
+        y = -fy * scale + rig.ground_offset + above[:, 1]
+        # Feet unseen: hold the last grounded height, then ease to rest like the bones do.
+        idx = np.maximum.accumulate(np.where(have, np.arange(N), -1))
+        ok = idx >= 0
+        y_held = np.where(ok, y[np.maximum(idx, 0)], st.hips_y)
+        t_held = np.where(ok, t[np.maximum(idx, 0)], st.t_hips)
+        e = smoothstep(t - t_held, cfg.hold_seconds, cfg.hold_seconds + cfg.ease_seconds)
+        hips[:, 1] = np.where(have, y, y_held + (skel.rest[0, 1] - y_held) * e)
+        st.hips_y, st.t_hips = float(y_held[-1]), float(t_held[-1])
     return local, hips
 
 

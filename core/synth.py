@@ -19,8 +19,12 @@ def _rot(axis: np.ndarray, deg: np.ndarray) -> np.ndarray:
     return quat.from_axis_angle(axis, np.radians(deg))
 
 
-def random_poses(skel: Skeleton, n: int, rng: np.random.Generator, *, yaw: float = 90.0) -> np.ndarray:
-    """``(n, B, 4)`` local rotations: body yaw ±``yaw``°, elbows/knees 0–150°, wrists, feet, head."""
+def random_poses(skel: Skeleton, n: int, rng: np.random.Generator, *, yaw: float = 90.0,
+                 tilt: float = 8.0, bend: float = 3.0) -> np.ndarray:
+    """``(n, B, 4)`` local rotations: body yaw ±``yaw``°, elbows/knees 0–150°, wrists, feet, head.
+
+    ``tilt``: pelvis pitch/roll range; ``bend``: pitch/roll range of each spine bone (degrees).
+    """
     B = len(skel.names)
     q = quat.identity((n, B))
     u = lambda lo, hi: rng.uniform(lo, hi, n)  # noqa: E731
@@ -32,9 +36,9 @@ def random_poses(skel: Skeleton, n: int, rng: np.random.Generator, *, yaw: float
 
     # The pelvis tilt and the spine's bend are not separable from BlazePose's points (the solver
     # gives the bend to the hips): keep them modest, and the twist (which is observable) large.
-    put("hips", quat.mul(_rot(Y, u(-yaw, yaw)), quat.mul(_rot(X, u(-8, 8)), _rot(Z, u(-6, 6)))))
+    put("hips", quat.mul(_rot(Y, u(-yaw, yaw)), quat.mul(_rot(X, u(-tilt, tilt)), _rot(Z, u(-tilt, tilt)))))
     for b in ("spine", "chest", "upperChest"):
-        put(b, quat.mul(_rot(Y, u(-12, 12)), quat.mul(_rot(X, u(-3, 3)), _rot(Z, u(-3, 3)))))
+        put(b, quat.mul(_rot(Y, u(-12, 12)), quat.mul(_rot(X, u(-bend, bend)), _rot(Z, u(-bend, bend)))))
     put("neck", quat.mul(_rot(Y, u(-25, 25)), _rot(X, u(-12, 12))))
     put("head", quat.mul(_rot(Y, u(-35, 35)), quat.mul(_rot(X, u(-20, 20)), _rot(Z, u(-15, 15)))))
     for side, sgn in (("left", 1.0), ("right", -1.0)):

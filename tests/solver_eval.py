@@ -31,8 +31,8 @@ def rest_directions(skel: Skeleton) -> dict[str, np.ndarray]:
 
 
 def _deg_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    a = a / np.linalg.norm(a, axis=-1, keepdims=True)
-    b = b / np.linalg.norm(b, axis=-1, keepdims=True)
+    a = a / np.maximum(np.linalg.norm(a, axis=-1, keepdims=True), 1e-12)
+    b = b / np.maximum(np.linalg.norm(b, axis=-1, keepdims=True), 1e-12)
     return np.degrees(np.arccos(np.clip(np.sum(a * b, -1), -1, 1)))
 
 

@@ -1,0 +1,240 @@
+"""The bone solver against ground truth: known poses → forward kinematics → landmarks → solve."""
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from core import landmarks as L
+from core import quat
+from core.landmarks import LandmarkFrame
+from core.skeleton import default_skeleton, forward_kinematics
+from core.solver import Solver, SolverConfig, solve_batch
+from core.synth import pose_landmarks, random_motion, random_poses, with_visibility
+from protocols.vrm import load_avatar
+from solver_eval import LIMBS, errors, rest_directions
+
+FIXTURES = Path(__file__).with_name("fixtures")
+AVATARS = {
+    "default": None,
+    "vrm1": FIXTURES / "avatars" / "addon_debug_robot_vrm1.vrm",
+    "vrm0": FIXTURES / "avatars" / "univrm_EmissionMigration_v0.107.0.vrm",
+}
+DIRECTION_BONES = [b for b in LIMBS]
+NOISE_FREE = SolverConfig(smoothing=False)
+
+
+def skeleton(name: str):
+    path = AVATARS[name]
+    return default_skeleton() if path is None else load_avatar(path).skeleton
+
+
+def frames_of(t, rows) -> list[LandmarkFrame]:
+    return [LandmarkFrame(float(t[i]), rows[i]) for i in range(len(t))]
+
+
+def solve_rotations(skel, t, rows, cfg=NOISE_FREE) -> np.ndarray:
+    return np.stack([p.rotations for p in solve_batch(frames_of(t, rows), skel, cfg)])
+
+
+@pytest.mark.parametrize("avatar", list(AVATARS))
+def test_random_poses_noise_free(avatar):
+    """Issue 2's accuracy bar on random plausible poses, solved as one sequence."""
+    skel = skeleton(avatar)
+    rng = np.random.default_rng(7)
+    truth = random_poses(skel, 1500, rng)
+    rows = with_visibility(pose_landmarks(skel, truth))
+    e = errors(skel, truth, solve_rotations(skel, np.arange(len(truth)) / 30.0, rows))
+    for b in DIRECTION_BONES:
+        assert np.median(e[b]) <= 0.5, (b, np.median(e[b]))
+        assert np.percentile(e[b], 95) <= 2.0, (b, np.percentile(e[b], 95))
+    for k in ("leftLowerArm.hinge", "rightLowerArm.hinge", "leftLowerLeg.hinge", "rightLowerLeg.hinge"):
+        assert np.nanmedian(e[k]) <= 2.0, (k, np.nanmedian(e[k]))
+    assert np.median(e["head.facing"]) <= 5.0
+    # With a tilting pelvis and a bending spine, part of the torso's pitch cannot be told apart
+    # from landmarks (nothing marks the pelvis's tilt); the solver gives it to the hips.
+    assert np.median(e["hips.facing"]) <= 3.0
+    assert np.median(e["chest.facing"]) <= 5.0
+
+
+@pytest.mark.parametrize("avatar", list(AVATARS))
+def test_body_yaw_and_twist_facing(avatar):
+    """Body yaw ±90°, spine twist and head turns (all observable): hips and chest facing ≤ 3°."""
+    skel = skeleton(avatar)
+    rng = np.random.default_rng(8)
+    truth = random_poses(skel, 1000, rng, tilt=0.0, bend=0.0)
+    rows = with_visibility(pose_landmarks(skel, truth))
+    e = errors(skel, truth, solve_rotations(skel, np.arange(len(truth)) / 30.0, rows))
+    assert np.median(e["hips.facing"]) <= 3.0
+    assert np.median(e["chest.facing"]) <= 3.0
+    assert np.median(e["head.facing"]) <= 5.0
+
+
+def test_noisy_motion_with_smoothing():
+    """2 cm Gaussian landmark noise, smoothing on: limb direction median ≤ 5°."""
+    skel = default_skeleton()
+    rng = np.random.default_rng(3)
+    t, truth = random_motion(skel, 30.0, 30.0, rng, key_every=2.0)
+    clean = pose_landmarks(skel, truth)
+    noisy = with_visibility(clean + rng.normal(0.0, 0.02, clean.shape))
+    e_on = errors(skel, truth, solve_rotations(skel, t, noisy, SolverConfig()))
+    e_off = errors(skel, truth, solve_rotations(skel, t, noisy, NOISE_FREE))
+    for b in ("leftUpperArm", "leftLowerArm", "rightUpperArm", "rightLowerArm",
+              "leftUpperLeg", "leftLowerLeg", "rightUpperLeg", "rightLowerLeg"):
+        assert np.median(e_on[b]) <= 5.0, (b, np.median(e_on[b]))
+        assert np.median(e_on[b]) < np.median(e_off[b]), b  # the filter really filters
+
+
+def _jumps(q: np.ndarray) -> np.ndarray:
+    """Per-frame rotation change of each bone, degrees, ``(N−1, B)``."""
+    return np.degrees(quat.angle_between(q[:-1], q[1:]))
+
+
+def test_continuous_motion_has_no_pops():
+    skel = default_skeleton()
+    rng = np.random.default_rng(11)
+    t, truth = random_motion(skel, 40.0, 30.0, rng, key_every=1.5)
+    sol = solve_rotations(skel, t, with_visibility(pose_landmarks(skel, truth)))
+    jumps, moves = _jumps(sol), _jumps(truth)
+    assert not np.any((jumps > 30.0) & (moves < 10.0))
+
+
+def test_straight_arm_rolling_about_its_axis_keeps_roll():
+    """A straight arm turning slowly about its own axis: the roll is carried, nothing pops, and
+    the hand still ends up where the truth has it (the twist goes to the forearm)."""
+    skel = default_skeleton()
+    ix = skel.index
+    n = 120
+    truth = quat.identity((n, len(skel.names)))
+    lift = quat.from_axis_angle(np.array([0, 0, 1.0]), np.radians(20))
+    twist = quat.from_axis_angle(np.array([1.0, 0, 0]), np.radians(np.linspace(0, 170, n)))
+    truth[:, ix["leftUpperArm"]] = quat.mul(lift, twist)
+    rows = with_visibility(pose_landmarks(skel, truth))
+    sol = solve_rotations(skel, np.arange(n) / 30.0, rows)
+    assert _jumps(sol).max() < 5.0  # the truth turns 1.4° a frame
+    rt, _ = forward_kinematics(skel, truth, np.zeros((n, 3)))
+    rs, _ = forward_kinematics(skel, sol, np.zeros((n, 3)))
+    hand = ix["leftHand"]
+    assert np.degrees(quat.angle_between(rt[:, hand], rs[:, hand])).max() < 0.5
+    # The upper arm kept its first-frame roll; the forearm took the twist.
+    assert np.degrees(quat.angle_between(sol[0, ix["leftUpperArm"]], sol[-1, ix["leftUpperArm"]])) < 25.0
+    assert np.degrees(quat.angle(sol[-1, ix["leftLowerArm"]])) > 150.0
+
+
+def test_straight_limbs_start_from_the_body_reference():
+    """First frame, arms and legs straight: the roll comes from the parent's rest axis, so the
+    T-pose solves to the rest pose exactly."""
+    skel = default_skeleton()
+    rows = with_visibility(pose_landmarks(skel, quat.identity((1, len(skel.names)))))
+    pose = Solver(skel, NOISE_FREE).solve(LandmarkFrame(0.0, rows[0]))
+    assert np.degrees(quat.angle(pose.rotations)).max() < 1e-6
+
+
+def test_live_path_equals_batch_path():
+    skel = default_skeleton()
+    rng = np.random.default_rng(5)
+    t, truth = random_motion(skel, 6.0, 30.0, rng)
+    rows = with_visibility(pose_landmarks(skel, truth) + rng.normal(0, 0.01, (len(t), 33, 3)))
+    rows[40:50, 25:33, 3] = 0.1        # legs out of view for a while
+    frames = frames_of(t, rows)
+    frames[70] = LandmarkFrame(frames[70].t, None)
+    for cfg in (SolverConfig(), NOISE_FREE):
+        live = Solver(skel, cfg)
+        a = np.stack([live.solve(f).rotations for f in frames])
+        b = np.stack([p.rotations for p in solve_batch(frames, skel, cfg)])
+        assert np.abs(a - b).max() < 1e-9
+
+
+def test_sign_continuity_and_unit_length():
+    skel = default_skeleton()
+    rng = np.random.default_rng(9)
+    t, truth = random_motion(skel, 10.0, 30.0, rng)
+    sol = solve_rotations(skel, t, with_visibility(pose_landmarks(skel, truth)), SolverConfig())
+    assert np.all(np.sum(sol[1:] * sol[:-1], -1) >= 0)
+    assert np.allclose(np.linalg.norm(sol, axis=-1), 1.0, atol=1e-9)
+
+
+def test_low_visibility_holds_then_eases_to_rest():
+    skel = default_skeleton()
+    ix = skel.index
+    truth = quat.identity((1, len(skel.names)))
+    truth[0, ix["leftLowerLeg"]] = quat.from_axis_angle(np.array([1.0, 0, 0]), np.radians(60))
+    row = with_visibility(pose_landmarks(skel, truth))[0]
+    hidden = row.copy()
+    hidden[[L.LEFT_KNEE, L.LEFT_ANKLE, L.LEFT_HEEL, L.LEFT_FOOT_INDEX], 3] = 0.05
+    hidden[[L.LEFT_KNEE, L.LEFT_ANKLE], :3] += 0.5          # garbage where it is not seen
+    cfg = SolverConfig(smoothing=False, hold_seconds=0.5, ease_seconds=1.0)
+    s = Solver(skel, cfg)
+    knee = ix["leftLowerLeg"]
+    first = s.solve(LandmarkFrame(0.0, row)).rotations[knee]
+    held = s.solve(LandmarkFrame(0.4, hidden)).rotations[knee]
+    mid = s.solve(LandmarkFrame(1.0, hidden)).rotations[knee]
+    rest = s.solve(LandmarkFrame(1.6, hidden)).rotations[knee]
+    assert np.degrees(quat.angle(first)) == pytest.approx(60.0, abs=0.01)
+    assert np.degrees(quat.angle_between(first, held)) < 1e-6
+    assert 5.0 < np.degrees(quat.angle(mid)) < 55.0
+    assert np.degrees(quat.angle(rest)) < 1e-6
+    untracked = s.solve(LandmarkFrame(1.7, None))
+    assert not untracked.tracked
+
+
+def test_mirror_mode_swaps_sides():
+    """The person raises the left arm: un-mirrored the avatar's left arm rises, mirrored its right."""
+    skel = default_skeleton()
+    ix = skel.index
+    truth = quat.identity((1, len(skel.names)))
+    truth[0, ix["leftUpperArm"]] = quat.from_axis_angle(np.array([0, 0, 1.0]), np.radians(70))
+    row = with_visibility(pose_landmarks(skel, truth))[0]
+    up = np.array([0, 1.0, 0])
+    for mirror, raised in ((False, "leftUpperArm"), (True, "rightUpperArm")):
+        pose = Solver(skel, SolverConfig(mirror=mirror, smoothing=False)).solve(LandmarkFrame(0.0, row))
+        rot, _ = forward_kinematics(skel, pose.rotations, pose.hips_position)
+        dirs = rest_directions(skel)
+        for arm in ("leftUpperArm", "rightUpperArm"):
+            height = quat.rotate(rot[ix[arm]], dirs[arm]) @ up
+            assert (height > 0.8) == (arm == raised), (mirror, arm, height)
+
+
+def test_vrm0_and_vrm1_avatars_get_the_same_visual_pose():
+    """Same landmarks on a VRM 0.x (−Z facing) and a VRM 1.0 avatar: the same world limb
+    directions in normalized space, i.e. the same visual pose once shown."""
+    s0, s1 = skeleton("vrm0"), skeleton("vrm1")
+    rng = np.random.default_rng(2)
+    truth = random_poses(s1, 300, rng)
+    rows = with_visibility(pose_landmarks(s1, truth))
+    t = np.arange(len(rows)) / 30.0
+    out = []
+    for s in (s0, s1):
+        rot, _ = forward_kinematics(s, solve_rotations(s, t, rows), np.zeros((len(t), 3)))
+        d = rest_directions(s)
+        out.append({b: quat.rotate(rot[:, s.index[b]], d[b]) for b in LIMBS if "Hand" not in b and "Foot" not in b})
+    for b in out[0]:
+        ang = np.degrees(np.arccos(np.clip(np.sum(out[0][b] * out[1][b], -1), -1, 1)))
+        assert np.median(ang) < 1.0 and ang.max() < 3.0, (b, np.median(ang), ang.max())
+
+
+def test_grounding_puts_the_lowest_foot_on_the_floor():
+    skel = default_skeleton()
+    ix = skel.index
+    truth = quat.identity((1, len(skel.names)))
+    for side in ("left", "right"):  # a deep squat
+        truth[0, ix[f"{side}UpperLeg"]] = quat.from_axis_angle(np.array([1.0, 0, 0]), np.radians(-80))
+        truth[0, ix[f"{side}LowerLeg"]] = quat.from_axis_angle(np.array([1.0, 0, 0]), np.radians(110))
+        truth[0, ix[f"{side}Foot"]] = quat.from_axis_angle(np.array([1.0, 0, 0]), np.radians(-30))
+    row = with_visibility(pose_landmarks(skel, truth))[0]
+    pose = Solver(skel, NOISE_FREE).solve(LandmarkFrame(0.0, row))
+    rot, pos = forward_kinematics(skel, pose.rotations, pose.hips_position)
+    from core.skeleton import landmarks_from_world
+    feet = landmarks_from_world(skel, rot, pos)[[L.LEFT_HEEL, L.RIGHT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_FOOT_INDEX], 1]
+    assert feet.min() == pytest.approx(skel.markers[L.LEFT_HEEL, 1], abs=1e-6)
+    assert pose.hips_position[1] < skel.hips_height - 0.25   # squatting lowers the hips
+
+
+def test_from_two_vectors_opposite_is_a_half_turn():
+    a = np.array([[0.3, -0.2, 0.9], [1.0, 0, 0], [0, 0, -1.0]])
+    q = quat.from_two_vectors(a, -a)
+    assert np.allclose(np.degrees(quat.angle(q)), 180.0)
+    assert np.allclose(quat.rotate(q, a / np.linalg.norm(a, axis=-1, keepdims=True)),
+                       -a / np.linalg.norm(a, axis=-1, keepdims=True), atol=1e-12)
