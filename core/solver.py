@@ -54,10 +54,14 @@ class SolverConfig:
     visibility_threshold: float = 0.5
     hold_seconds: float = 0.5     # low visibility: hold the last good rotation this long…
     ease_seconds: float = 1.0     # …then ease to rest over this long
-    roll_blend_deg: tuple[float, float] = (2.0, 10.0)  # hinge angle range where roll blends in
+    # Hinge angle ranges over which the hinge plane takes over the roll (arms, legs): below them
+    # the roll is carried from the previous frame (and, for legs, pulled toward the foot).
+    arm_roll_blend_deg: tuple[float, float] = (2.0, 10.0)
+    leg_roll_blend_deg: tuple[float, float] = (3.0, 12.0)
     elbow_max_deg: float = 160.0
     knee_max_deg: float = 160.0
     neck_share: float = 0.4
+    foot_roll_weight: float = 0.25  # per frame, how fast a straight leg's roll follows its foot
 
 
 # ---------------------------------------------------------------------------------------------
@@ -265,12 +269,19 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     # hyperextended knee, not a flipped leg.
     flip = np.sum(n[:, 2:] * body_ref[:, 2:], -1) < 0
     n[:, 2:] = np.where(flip[..., None], -n[:, 2:], n[:, 2:])
-    lo, hi = np.sin(np.radians(cfg.roll_blend_deg))
-    w = smoothstep(s, lo, hi) * plane_ok
+    lo, hi = np.sin(np.radians(np.array([cfg.arm_roll_blend_deg] * 2 + [cfg.leg_roll_blend_deg] * 2))).T
+    w = smoothstep((s - lo) / (hi - lo), 0.0, 1.0) * plane_ok
     prev_u = st.prev_u if st.prev_u is not None else u[0]
     u_prev = np.concatenate((prev_u[None], u[:-1]), axis=0)
     A = (1.0 - w)[..., None, None] * _transport(u_prev, u)
     b = w[..., None] * n
+    # A straight leg also has the foot: the ankle barely twists, so the knee's hinge axis follows
+    # the foot's lateral axis. Pull the carried roll toward it a little each frame it is seen.
+    q_feet = qw[:, [_B_LFOOT, _B_RFOOT]]
+    foot_seen = plane_ok[:, 2:] & vis_ok[:, [L.LEFT_HEEL, L.RIGHT_HEEL]] & vis_ok[:, [L.LEFT_FOOT_INDEX, L.RIGHT_FOOT_INDEX]]
+    wf = cfg.foot_roll_weight * foot_seen * (1.0 - w[:, 2:])
+    A[:, 2:] *= (1.0 - wf)[..., None, None]
+    b[:, 2:] += wf[..., None] * quat.rotate(q_feet, rig.limb_h[2:])
     r0 = st.roll if st.roll is not None else body_ref[0]
     if N == 1:
         r = (np.einsum("lij,lj->li", A[0], r0) + b[0])[None]
