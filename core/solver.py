@@ -112,17 +112,25 @@ def _frame_matrix(primary: np.ndarray, secondary: np.ndarray) -> np.ndarray:
     """Orthonormal frames ``(..., 3, 3)``, columns (e1 ∥ primary, e2 ⊥ e1 toward secondary, e1×e2)."""
     e1 = _unit(primary)
     e2 = _unit(secondary - np.sum(secondary * e1, -1, keepdims=True) * e1)
-    return np.stack((e1, e2, np.cross(e1, e2)), axis=-1)
+    return np.stack((e1, e2, quat.cross(e1, e2)), axis=-1)
 
 
 def _transport(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Rotation matrices ``(..., 3, 3)`` of the minimal rotation taking unit ``a`` to unit ``b``."""
-    v = np.cross(a, b)
-    c = np.sum(a * b, -1)[..., None, None]
-    vx = np.zeros(v.shape[:-1] + (3, 3))
-    vx[..., 0, 1], vx[..., 0, 2], vx[..., 1, 2] = -v[..., 2], v[..., 1], -v[..., 0]
-    vx[..., 1, 0], vx[..., 2, 0], vx[..., 2, 1] = v[..., 2], -v[..., 1], v[..., 0]
-    return np.eye(3) + vx + (vx @ vx) / np.maximum(1.0 + c, 1e-6)
+    """Rotation matrices ``(..., 3, 3)`` of the minimal rotation taking unit ``a`` to unit ``b``:
+    ``c·I + [v]× + v vᵀ / (1 + c)`` with ``v = a × b``, ``c = a · b``."""
+    v = quat.cross(a, b)
+    c = np.sum(a * b, -1)
+    m = v[..., :, None] * (v[..., None, :] / np.maximum(1.0 + c, 1e-6)[..., None, None])
+    m[..., 0, 0] += c
+    m[..., 1, 1] += c
+    m[..., 2, 2] += c
+    m[..., 0, 1] -= v[..., 2]
+    m[..., 0, 2] += v[..., 1]
+    m[..., 1, 2] -= v[..., 0]
+    m[..., 1, 0] += v[..., 2]
+    m[..., 2, 0] -= v[..., 1]
+    m[..., 2, 1] += v[..., 0]
+    return m
 
 
 def _affine_scan(A: np.ndarray, b: np.ndarray, r0: np.ndarray) -> np.ndarray:
@@ -262,7 +270,7 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
         u = np.where((last >= 0)[..., None], u[np.maximum(last, 0), np.arange(4)], start)
     parent_q = np.stack((q_top, q_top, q_hips, q_hips), axis=1)  # (N, 4, 4)
     body_ref = quat.rotate(parent_q, rig.limb_h)                 # first-frame / fallback roll
-    cross = np.cross(u, f)
+    cross = quat.cross(u, f)
     s = np.linalg.norm(cross, axis=-1)
     n = cross / np.maximum(s, 1e-12)[..., None]
     # Knees cannot roll the thigh by 180°: a plane normal against the hips' lateral axis is a
@@ -297,7 +305,7 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     # Hinge angle of the lower bone in the upper bone's frame.
     f_l = quat.rotate(quat.conj(q_up), f)
     f0 = rig.limb_f0
-    ang = np.arctan2(np.sum(rig.limb_hinge * np.cross(f0, f_l), -1), np.sum(f0 * f_l, -1))
+    ang = np.arctan2(np.sum(rig.limb_hinge * quat.cross(f0, f_l), -1), np.sum(f0 * f_l, -1))
     max_ang = np.radians([cfg.elbow_max_deg] * 2 + [cfg.knee_max_deg] * 2)
     ang = np.clip(ang, 0.0, max_ang)
     q_hinge = quat.from_axis_angle(rig.limb_hinge, ang)
