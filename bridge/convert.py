@@ -2,7 +2,8 @@
 
 INPUT: a ``*.landmarks.jsonl``, a MediaPipe-style JSON array (with ``--fps``), a ``*.pose.jsonl``
 (to rebuild a recording, e.g. after a crash), or a video / image / folder of images (inference).
-OUTPUT: ``.landmarks.jsonl``, ``.pose.jsonl``, ``.vrma``, ``.vrm`` (needs ``--avatar``), ``.bvh``.
+OUTPUT: ``.landmarks.jsonl``, ``.pose.jsonl``, ``.vrma``, ``.vrm`` (the ``--avatar`` model, default the
+bundled mannequin, with the motion baked in), ``.bvh``.
 """
 from __future__ import annotations
 
@@ -85,9 +86,13 @@ def write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: Po
         write_baked_vrm(path, avatar, poses, fps=fps)
     elif kind == ".bvh":
         from protocols.bvh import write_bvh
-        write_bvh(path, poses, skel)
+        write_bvh(path, poses, skel, fps=fps)
     else:
         raise UserError(f"{path}: unknown output type; use one of {', '.join(OUTPUTS)}")
+
+
+def avatar_label(avatar: str | None) -> str:
+    return Path(avatar).name if avatar else "default"
 
 
 def convert_main(args: argparse.Namespace) -> int:
@@ -95,7 +100,9 @@ def convert_main(args: argparse.Namespace) -> int:
     if out_kind is None:
         raise UserError(f"{args.output}: unknown output type; use one of {', '.join(OUTPUTS)}")
     if out_kind == ".vrm" and not args.avatar:
-        raise UserError(".vrm output needs --avatar FILE.vrm (the model to bake the motion into)")
+        # Bake into the bundled mannequin, whose skeleton is the default one.
+        from bridge.avatars import DEFAULT_AVATAR
+        args.avatar = str(DEFAULT_AVATAR)
     inp = args.input
     if not Path(inp).exists() and not inp.startswith("camera:"):
         raise UserError(f"{inp}: no such file or folder")
@@ -131,7 +138,7 @@ def convert_main(args: argparse.Namespace) -> int:
     else:
         cfg = SolverConfig(mirror=args.mirror, smoothing=not args.no_smoothing, grounding=not args.no_grounding)
         poses = solve_batch(frames, skel, cfg)
-        header = PoseHeader(mirror=args.mirror, avatar=Path(args.avatar).name if args.avatar else "default",
+        header = PoseHeader(mirror=args.mirror, avatar=avatar_label(args.avatar),
                             extra={"source": lheader.source} if lheader.source else {})
         write_poses(args.output, poses, skel, avatar, header, args.fps, args.tolerance)
     print(f"posebridge: wrote {args.output} ({len(frames)} frames)", file=sys.stderr)

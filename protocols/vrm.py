@@ -49,7 +49,9 @@ class Avatar:
     skeleton: Skeleton
 
     def world_rotation(self, node: int) -> np.ndarray:
-        return quat.from_matrix(self.node_world[node, :3, :3])
+        """Rest world rotation of a node (scale from its ancestors removed)."""
+        m = self.node_world[node, :3, :3]
+        return quat.from_matrix(m / np.linalg.norm(m, axis=0))
 
 
 def _node_local(node: dict) -> tuple[np.ndarray, np.ndarray]:

@@ -74,7 +74,6 @@ def test_bad_files_give_one_line(tmp_path, content, expect):
 def test_missing_input_and_unknown_output(tmp_path):
     assert "no such file" in one_error_line(posebridge("convert", str(tmp_path / "nope.landmarks.jsonl"), "-o", str(tmp_path / "x.pose.jsonl")))
     assert "unknown output" in one_error_line(posebridge("convert", str(ORACLE), "-o", str(tmp_path / "x.txt")))
-    assert "--avatar" in one_error_line(posebridge("convert", str(ORACLE), "-o", str(tmp_path / "x.vrm")))
 
 
 def test_bad_lines_are_skipped_and_reported_with_line_numbers(tmp_path):

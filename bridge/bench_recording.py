@@ -1,0 +1,111 @@
+"""``posebridge bench vrma``: a long landmark file → .vrma, timed end to end (read, solve, write).
+
+The input is synthesised once (untimed) from the default skeleton: smooth random motion, forward
+kinematics (``core.skeleton``), the BlazePose landmark model, converted to the MediaPipe world frame
+(``core.frames.vrm1_to_mediapipe``) and written as a ``.landmarks.jsonl`` file. Target: a 10-minute
+30 fps file in ≤ 10 s.
+"""
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from core import quat
+from core.frames import vrm1_to_mediapipe
+from core.landmarks import LandmarkFrame
+from core.pose import Pose
+from core.skeleton import Skeleton, default_skeleton, forward_kinematics, landmarks_from_world
+from core.solver import SolverConfig, solve_batch
+from protocols.landmarks_file import LandmarkHeader, LandmarkJournal, load_landmarks
+from protocols.vrma import write_vrma
+
+TARGET_S = 10.0
+
+
+def synthetic_motion(skeleton: Skeleton, times: np.ndarray, seed: int = 0, max_deg: float = 60.0,
+                     key_dt: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+    """Smooth random motion: local rotations ``(N, B, 4)`` and hips positions ``(N, 3)``.
+
+    Every ``key_dt`` seconds each bone gets a random rotation of at most ``max_deg`` from rest; in
+    between, slerp with a smoothstep ease. The hips sway by up to 15 cm around the rest position.
+    VRM1 normalized space, metres, seconds.
+    """
+    rng = np.random.default_rng(seed)
+    times = np.asarray(times, dtype=np.float64)
+    n_keys = int(np.ceil((times[-1] - times[0]) / key_dt)) + 2
+    B = len(skeleton.names)
+    axes = rng.normal(size=(n_keys, B, 3))
+    axes /= np.linalg.norm(axes, axis=-1, keepdims=True)
+    keys = quat.from_axis_angle(axes, np.radians(rng.uniform(0.0, max_deg, size=(n_keys, B))))
+    s = (times - times[0]) / key_dt
+    k = np.minimum(s.astype(np.int64), n_keys - 2)
+    u = s - k
+    u = u * u * (3 - 2 * u)
+    rot = quat.slerp(keys[k], keys[k + 1], np.broadcast_to(u[:, None], (len(times), B)))
+    ph = rng.uniform(0, 2 * np.pi, 3)
+    sway = np.stack((0.15 * np.sin(0.7 * times + ph[0]), 0.04 * np.sin(1.3 * times + ph[1]) - 0.02,
+                     0.15 * np.sin(0.5 * times + ph[2])), axis=-1)
+    return quat.make_continuous(rot), skeleton.rest[skeleton.index["hips"]] + sway
+
+
+def synthetic_poses(skeleton: Skeleton, times: np.ndarray, seed: int = 0, max_deg: float = 60.0) -> list[Pose]:
+    rot, hips = synthetic_motion(skeleton, times, seed, max_deg)
+    return [Pose(float(t), True, skeleton.names, rot[i], hips[i]) for i, t in enumerate(times)]
+
+
+def write_synthetic_landmarks(path: str | Path, skeleton: Skeleton, minutes: float, fps: float,
+                              seed: int = 0) -> int:
+    """Write a ``.landmarks.jsonl`` of synthetic motion (MediaPipe world frame); returns frames."""
+    times = np.arange(int(round(minutes * 60 * fps))) / fps
+    rot, hips = synthetic_motion(skeleton, times, seed, max_deg=45.0)
+    wrot, wpos = forward_kinematics(skeleton, rot, hips)
+    lm = landmarks_from_world(skeleton, wrot, wpos)
+    mid_hip = (lm[:, 23] + lm[:, 24]) / 2  # MediaPipe world landmarks are centred on the mid-hip
+    world = vrm1_to_mediapipe(lm - mid_hip[:, None])
+    rows = np.concatenate((world, np.ones(world.shape[:-1] + (1,))), axis=-1)
+    with LandmarkJournal(path, LandmarkHeader(fps=fps, source="synthetic")) as j:
+        for i, t in enumerate(times):
+            j.write(LandmarkFrame(float(t), rows[i]))
+    return len(times)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="posebridge bench vrma", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--minutes", type=float, default=10.0, help="length of the synthetic input (default 10)")
+    ap.add_argument("--fps", type=float, default=30.0, help="frame rate of the synthetic input (default 30)")
+    ap.add_argument("--input", help="time this landmark file instead of a synthetic one")
+    ap.add_argument("--tolerance", type=float, default=None, help="keyframe reduction bound, degrees")
+    ap.add_argument("--keep", help="folder to keep the input and the .vrma in (default: a temp folder)")
+    ap.add_argument("--strict", action="store_true", help=f"exit 1 when over the {TARGET_S:.0f} s target")
+    a = ap.parse_args(argv)
+    skel = default_skeleton()
+    with tempfile.TemporaryDirectory(prefix="posebridge-bench-") as tmp:
+        folder = Path(a.keep or tmp)
+        folder.mkdir(parents=True, exist_ok=True)
+        src = Path(a.input) if a.input else folder / "bench.landmarks.jsonl"
+        if not a.input:
+            t0 = time.perf_counter()
+            n = write_synthetic_landmarks(src, skel, a.minutes, a.fps)
+            print(f"synthesised {n} frames ({a.minutes:g} min at {a.fps:g} fps, "
+                  f"{src.stat().st_size / 1e6:.1f} MB) in {time.perf_counter() - t0:.2f} s (not timed)")
+        out = folder / "bench.vrma"
+        stages = {}
+        t0 = time.perf_counter()
+        _, frames = load_landmarks(src)
+        stages["read"] = time.perf_counter() - t0
+        t1 = time.perf_counter()
+        poses = solve_batch(frames, skel, SolverConfig())
+        stages["solve"] = time.perf_counter() - t1
+        t2 = time.perf_counter()
+        write_vrma(out, poses, skel, tolerance_deg=a.tolerance)
+        stages["write"] = time.perf_counter() - t2
+        total = time.perf_counter() - t0
+        split = ", ".join(f"{k} {v:.2f} s" for k, v in stages.items())
+        verdict = "ok" if total <= TARGET_S else "OVER TARGET"
+        print(f"vrma: {len(frames)} frames → {out.stat().st_size / 1e6:.1f} MB in {total:.2f} s "
+              f"({split}); target ≤ {TARGET_S:.0f} s: {verdict}")
+    return 1 if (a.strict and total > TARGET_S) else 0

@@ -1,0 +1,89 @@
+"""Write a copy of a VRM avatar with the recorded motion baked in as a glTF animation.
+
+The avatar's file is kept as it is (meshes, materials, spring bones, meta, unknown extensions,
+existing animations); one animation is appended, driving the avatar's own humanoid bone nodes,
+and its data is appended to the existing BIN buffer.
+
+Frames of reference: poses are VRM1 normalized (+Y up, faces +Z, metres). The animation is in the
+file's own node space: for each bone ``raw = P⁻¹ · n · P · R`` (P = the bone node's parent's rest
+WORLD rotation, R = the bone's rest LOCAL rotation, n = the normalized local rotation), which is
+how three-vrm maps normalized to raw bones. A VRM 0.x model faces −Z: rotations and the hips
+position are first turned with ``core.frames.vrm1_to_vrm0_rotation/position``. The hips position
+(normalized world, metres) becomes the hips node's translation in its parent's space.
+"""
+from __future__ import annotations
+
+import copy
+import os
+
+import numpy as np
+
+from core import quat
+from core.frames import vrm1_to_vrm0_position, vrm1_to_vrm0_rotation
+from core.pose import Pose
+from protocols import FormatError
+from protocols.glb import BufferBuilder, write_atomic
+from protocols.vrm import Avatar
+from protocols.vrma import add_animation, pose_tracks
+
+ANIMATION_NAME = "posebridge"
+
+
+def _trs(node: dict, local_rotation: np.ndarray) -> None:
+    """glTF forbids animating a node given by ``matrix``: rewrite it as translation/rotation/scale."""
+    if "matrix" not in node:
+        return
+    m = np.asarray(node.pop("matrix"), dtype=np.float64).reshape(4, 4).T
+    node["translation"] = [float(v) for v in m[:3, 3]]
+    node["rotation"] = [float(v) for v in local_rotation]
+    node["scale"] = [float(v) for v in np.linalg.norm(m[:3, :3], axis=0)]
+
+
+def bake(avatar: Avatar, poses: list[Pose], fps: float | None = None):
+    """The baked avatar as a :class:`protocols.glb.Glb` (see the module docstring)."""
+    skel = avatar.skeleton
+    tracks = pose_tracks(poses, skel, fps)
+    n = tracks.rotations
+    hips = tracks.hips
+    if avatar.version == 0:
+        n = vrm1_to_vrm0_rotation(n)
+        hips = vrm1_to_vrm0_position(hips)
+    gltf = copy.deepcopy(avatar.glb.json)
+    nodes_idx = np.array([avatar.bone_nodes[b] for b in skel.names])
+    parent = avatar.parent[nodes_idx]
+    # Rest world rotation of each bone node's parent node (identity for a scene root); columns
+    # normalised first so that a scaled ancestor does not leak into the rotation.
+    M = avatar.node_world[np.maximum(parent, 0), :3, :3]
+    P = quat.from_matrix(M / np.linalg.norm(M, axis=-2, keepdims=True))
+    P[parent < 0] = quat.IDENTITY
+    R = avatar.local_rotation[nodes_idx]
+    raw = quat.mul(quat.mul(quat.conj(P), n), quat.mul(P, R))
+    # Hips: normalized world position → the hips node's parent space (scale included).
+    h = skel.index["hips"]
+    ph = int(parent[h])
+    if ph >= 0:
+        inv = np.linalg.inv(avatar.node_world[ph])
+        hips = hips @ inv[:3, :3].T + inv[:3, 3]
+    for node in nodes_idx:
+        _trs(gltf["nodes"][node], avatar.local_rotation[node])
+
+    buffers = gltf.get("buffers", [])
+    if buffers and "uri" in buffers[0]:
+        raise FormatError(f"{avatar.path}: buffer 0 is an external file; only self-contained .vrm (GLB) files can be baked")
+    buf = BufferBuilder(gltf, bytearray(avatar.glb.bin))
+    add_animation(buf, tracks, {i: int(node) for i, node in enumerate(nodes_idx)}, raw,
+                  int(nodes_idx[h]), hips, None, None, ANIMATION_NAME)
+    out = buf.finish()
+    # finish() writes a fresh buffers list: keep buffer 0's other keys and any further buffers.
+    if buffers:
+        out.json["buffers"] = [{**buffers[0], "byteLength": len(out.bin)}, *buffers[1:]]
+    return out
+
+
+def write_baked_vrm(path: str | os.PathLike, avatar: Avatar, poses: list[Pose], fps: float | None = None) -> None:
+    """Write ``avatar`` with ``poses`` baked in as an added glTF animation, atomically.
+
+    poses: VRM1 normalized local rotations and hips positions solved for ``avatar.skeleton``.
+    fps: resample at this rate (slerp), else keep the poses' own timestamps (seconds).
+    """
+    write_atomic(path, bake(avatar, poses, fps).to_bytes())

@@ -1,0 +1,62 @@
+// Load a .vrm with a baked animation in three-vrm, play that animation on the raw bone nodes and
+// read the normalized bone rotations back.
+//
+//   node tests/js/sample_baked.mjs BAKED.vrm --times '[0, 0.5, ...]' [--animation posebridge]
+//
+// normalized = P · raw · R⁻¹ · P⁻¹ with P = the raw node's parent's rest world rotation and R its
+// rest local rotation, both read from three's scene graph before playing: the inverse of three-vrm's
+// VRMHumanoidRig.update(). Rotations and positions are in the model's own glTF space (VRM 0.x: −Z
+// facing). Prints JSON: {metaVersion, warnings, animations, bones: {name: [[x,y,z,w]...]},
+// hipsWorld: [[x,y,z]...]}.
+import { loadFile, parseArgs, quatArray, vecArray, warnings, THREE } from './lib.mjs';
+
+const args = parseArgs(process.argv.slice(2));
+const gltf = await loadFile(args._[0]);
+const vrm = gltf.userData.vrm;
+const loadWarnings = warnings.splice(0);
+const want = args.animation ?? 'posebridge';
+const clip = gltf.animations.find((a) => a.name === want);
+if (!vrm || !clip) {
+  console.log(JSON.stringify({
+    error: `no VRM or no animation named ${want}`, warnings: loadWarnings, animations: gltf.animations.map((a) => a.name),
+  }));
+  process.exit(0);
+}
+vrm.scene.updateMatrixWorld(true);
+const names = Object.keys(vrm.humanoid.humanBones);
+const rest = {};
+for (const n of names) {
+  const node = vrm.humanoid.getRawBoneNode(n);
+  const P = new THREE.Quaternion();
+  node.parent.getWorldQuaternion(P);
+  rest[n] = { node, P, R: node.quaternion.clone() };
+}
+const mixer = new THREE.AnimationMixer(vrm.scene);
+// Play once and hold the end: with the default LoopRepeat, t = duration would wrap to the start.
+const action = mixer.clipAction(clip);
+action.setLoop(THREE.LoopOnce);
+action.clampWhenFinished = true;
+action.play();
+const bones = Object.fromEntries(names.map((n) => [n, []]));
+const hipsWorld = [];
+const q = new THREE.Quaternion();
+const p = new THREE.Vector3();
+for (const t of args.times ?? [0]) {
+  mixer.setTime(t);
+  vrm.scene.updateMatrixWorld(true);
+  for (const n of names) {
+    const { node, P, R } = rest[n];
+    q.copy(P).multiply(node.quaternion).multiply(R.clone().invert()).multiply(P.clone().invert());
+    bones[n].push(quatArray(q));
+  }
+  rest.hips.node.getWorldPosition(p);
+  hipsWorld.push(vecArray(p));
+}
+console.log(JSON.stringify({
+  metaVersion: vrm.meta.metaVersion,
+  warnings: loadWarnings,
+  animations: gltf.animations.map((a) => a.name),
+  duration: clip.duration,
+  bones,
+  hipsWorld,
+}));
