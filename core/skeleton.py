@@ -48,15 +48,16 @@ for _k, _v in list(DEFAULT_JOINTS.items()):
     if _k.startswith("left"):
         DEFAULT_JOINTS["right" + _k[4:]] = (-_v[0], _v[1], _v[2])
 
-#: Head landmarks relative to the head bone of the default skeleton (VRM1 normalized, metres).
-#: The nose sits about 2 cm below the ear line, as in MediaPipe's world landmarks of people looking
-#: ahead (BLAZEPOSE.md), so a neutral real head maps to the avatar's rest head.
-_HEAD_MARKERS = {
-    L.NOSE: (0.0, 0.035, 0.115),
-    L.LEFT_EYE_INNER: (0.017, 0.085, 0.09), L.LEFT_EYE: (0.032, 0.087, 0.087), L.LEFT_EYE_OUTER: (0.047, 0.086, 0.08),
-    L.RIGHT_EYE_INNER: (-0.017, 0.085, 0.09), L.RIGHT_EYE: (-0.032, 0.087, 0.087), L.RIGHT_EYE_OUTER: (-0.047, 0.086, 0.08),
-    L.LEFT_EAR: (0.075, 0.06, 0.0), L.RIGHT_EAR: (-0.075, 0.06, 0.0),
-    L.MOUTH_LEFT: (0.025, 0.0, 0.095), L.MOUTH_RIGHT: (-0.025, 0.0, 0.095),
+#: Head landmarks relative to the head bone of the default skeleton (VRM1 normalized, metres),
+#: shaped like MediaPipe's world landmarks of people looking ahead (medians over the shared
+#: footage): the nose about 3 cm below the ear line and 11 cm in front of it, the eyes level with
+#: the ears, so a neutral real head maps to the avatar's rest head (BLAZEPOSE.md).
+HEAD_MARKERS: dict[int, tuple[float, float, float]] = {
+    L.NOSE: (0.0, 0.03, 0.11),
+    L.LEFT_EYE_INNER: (0.017, 0.065, 0.105), L.LEFT_EYE: (0.032, 0.065, 0.10), L.LEFT_EYE_OUTER: (0.047, 0.065, 0.09),
+    L.RIGHT_EYE_INNER: (-0.017, 0.065, 0.105), L.RIGHT_EYE: (-0.032, 0.065, 0.10), L.RIGHT_EYE_OUTER: (-0.047, 0.065, 0.09),
+    L.LEFT_EAR: (0.073, 0.06, 0.0), L.RIGHT_EAR: (-0.073, 0.06, 0.0),
+    L.MOUTH_LEFT: (0.025, 0.01, 0.085), L.MOUTH_RIGHT: (-0.025, 0.01, 0.085),
 }
 
 
@@ -112,7 +113,7 @@ def _marker_positions(j: dict[str, np.ndarray], scale: float) -> np.ndarray:
     """Rest landmark positions from joint positions (those the avatar lacks come from defaults)."""
     m = np.zeros((L.COUNT, 3))
     head = j["head"]
-    for k, off in _HEAD_MARKERS.items():
+    for k, off in HEAD_MARKERS.items():
         m[k] = head + scale * np.asarray(off)
     for s, sign in (("left", 1.0), ("right", -1.0)):
         S = s.upper()
@@ -146,7 +147,7 @@ def _marker_positions(j: dict[str, np.ndarray], scale: float) -> np.ndarray:
 def _marker_bones(names: tuple[str, ...]) -> np.ndarray:
     idx = {n: i for i, n in enumerate(names)}
     mb = np.zeros(L.COUNT, dtype=np.int64)
-    for k in _HEAD_MARKERS:
+    for k in HEAD_MARKERS:
         mb[k] = idx["head"]
     for s in ("left", "right"):
         S = s.upper()

@@ -11,7 +11,7 @@ from core import landmarks as L
 from core import quat
 from core.frames import vrm1_to_mediapipe
 from core.landmarks import LandmarkFrame
-from core.skeleton import default_skeleton, forward_kinematics
+from core.skeleton import HEAD_MARKERS, default_skeleton, forward_kinematics
 from core.solver import SolverConfig, solve_batch
 from protocols.bvh import read_bvh
 from protocols.vrm import load_avatar
@@ -23,11 +23,7 @@ FIXTURES = Path(__file__).with_name("fixtures")
 # Landmarks carried by a joint's world rotation, offsets in the mocap's rest frame (metres): the
 # cgspeed skeleton stands in a T-pose facing +Z with +X on its left, like VRM 1.0.
 _HAND = {"INDEX": (0.095, 0.0, 0.03), "PINKY": (0.08, 0.0, -0.032), "THUMB": (0.055, -0.01, 0.055)}
-_HEAD = {L.NOSE: (0.0, 0.035, 0.115), L.LEFT_EYE: (0.032, 0.087, 0.087), L.RIGHT_EYE: (-0.032, 0.087, 0.087),
-         L.LEFT_EYE_INNER: (0.017, 0.085, 0.09), L.RIGHT_EYE_INNER: (-0.017, 0.085, 0.09),
-         L.LEFT_EYE_OUTER: (0.047, 0.086, 0.08), L.RIGHT_EYE_OUTER: (-0.047, 0.086, 0.08),
-         L.LEFT_EAR: (0.075, 0.06, 0.0), L.RIGHT_EAR: (-0.075, 0.06, 0.0),
-         L.MOUTH_LEFT: (0.025, 0.0, 0.095), L.MOUTH_RIGHT: (-0.025, 0.0, 0.095)}
+_HEAD = HEAD_MARKERS  # where BlazePose puts the face on a head (core.skeleton)
 #: Our bone → the mocap joint whose local rotation is the truth's motion for the pop check.
 TRUTH_JOINT = {"hips": "Hips", "spine": "LowerBack", "chest": "Spine", "upperChest": "Spine1", "neck": "Neck",
                "head": "Head", "leftUpperArm": "LeftArm", "leftLowerArm": "LeftForeArm", "leftHand": "LeftHand",
