@@ -11,35 +11,54 @@ IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
 _EPS = 1e-12
 
 
+def _norm(v: np.ndarray, keepdims: bool = False) -> np.ndarray:
+    """Euclidean norm over the last axis (cheaper than np.linalg.norm on small arrays)."""
+    return np.sqrt((v * v).sum(-1, keepdims=keepdims))
+
+
 def identity(shape: tuple[int, ...] = ()) -> np.ndarray:
     q = np.zeros(shape + (4,))
     q[..., 3] = 1.0
     return q
 
 
+def _product_table(f) -> np.ndarray:
+    """``(n·m, k)`` matrix ``M`` with ``f(a, b) = outer(a, b).ravel() @ M`` for a bilinear ``f``."""
+    n = 4 if f is _mul_ref else 3
+    e = np.eye(n)
+    return np.stack([f(e[j], e[k]) for j in range(n) for k in range(n)])
+
+
+def _mul_ref(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return np.array([aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+                     aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz])
+
+
+def _cross_ref(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+# Bilinear products as one outer product and one small matrix product: two numpy calls whatever
+# the array shape, which keeps the one-frame live path cheap.
+_MUL = _product_table(_mul_ref)
+_CROSS = _product_table(_cross_ref)
+
+
+def _bilinear(a: np.ndarray, b: np.ndarray, table: np.ndarray, n: int) -> np.ndarray:
+    o = np.asarray(a, dtype=np.float64)[..., :, None] * np.asarray(b, dtype=np.float64)[..., None, :]
+    return o.reshape(o.shape[:-2] + (n * n,)) @ table
+
+
 def mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Hamilton product ``a ⊗ b``."""
-    a = np.asarray(a, dtype=np.float64)
-    b = np.asarray(b, dtype=np.float64)
-    ax, ay, az, aw = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
-    bx, by, bz, bw = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[..., 0] = aw * bx + ax * bw + ay * bz - az * by
-    out[..., 1] = aw * by - ax * bz + ay * bw + az * bx
-    out[..., 2] = aw * bz + ax * by - ay * bx + az * bw
-    out[..., 3] = aw * bw - ax * bx - ay * by - az * bz
-    return out
+    return _bilinear(a, b, _MUL, 4)
 
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Cross product over the last axis (``np.cross`` without its per-call overhead)."""
-    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
-    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
-    out = np.empty(np.broadcast_shapes(np.shape(a), np.shape(b)))
-    out[..., 0] = ay * bz - az * by
-    out[..., 1] = az * bx - ax * bz
-    out[..., 2] = ax * by - ay * bx
-    return out
+    """Cross product over the last axis."""
+    return _bilinear(a, b, _CROSS, 3)
 
 
 def conj(q: np.ndarray) -> np.ndarray:
@@ -54,8 +73,7 @@ inv = conj
 
 def normalize(q: np.ndarray) -> np.ndarray:
     q = np.asarray(q, dtype=np.float64)
-    n = np.linalg.norm(q, axis=-1, keepdims=True)
-    return q / np.maximum(n, _EPS)
+    return q / np.maximum(np.sqrt((q * q).sum(-1, keepdims=True)), _EPS)
 
 
 def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -86,22 +104,19 @@ def to_matrix(q: np.ndarray) -> np.ndarray:
 
 
 def from_matrix(m: np.ndarray) -> np.ndarray:
-    """Rotation matrices ``(..., 3, 3)`` → unit quaternions (w ≥ 0), branch-free per element."""
+    """Rotation matrices ``(..., 3, 3)`` → unit quaternions.
+
+    Each component's magnitude from the diagonal, its sign from the antisymmetric part (w ≥ 0):
+    no branches, accurate to ~1e-8 rad for orthonormal input.
+    """
     m = np.asarray(m, dtype=np.float64)
     m00, m11, m22 = m[..., 0, 0], m[..., 1, 1], m[..., 2, 2]
-    # Four candidate magnitudes; take the largest for numerical stability.
-    t = np.stack((1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22, 1 + m00 + m11 + m22), -1)
-    k = np.argmax(t, axis=-1)
-    s = np.sqrt(np.maximum(np.take_along_axis(t, k[..., None], -1)[..., 0], _EPS)) * 2.0
-    c = np.stack((
-        np.stack((s / 4, (m[..., 0, 1] + m[..., 1, 0]) / s, (m[..., 0, 2] + m[..., 2, 0]) / s, (m[..., 2, 1] - m[..., 1, 2]) / s), -1),
-        np.stack(((m[..., 0, 1] + m[..., 1, 0]) / s, s / 4, (m[..., 1, 2] + m[..., 2, 1]) / s, (m[..., 0, 2] - m[..., 2, 0]) / s), -1),
-        np.stack(((m[..., 0, 2] + m[..., 2, 0]) / s, (m[..., 1, 2] + m[..., 2, 1]) / s, s / 4, (m[..., 1, 0] - m[..., 0, 1]) / s), -1),
-        np.stack(((m[..., 2, 1] - m[..., 1, 2]) / s, (m[..., 0, 2] - m[..., 2, 0]) / s, (m[..., 1, 0] - m[..., 0, 1]) / s, s / 4), -1),
-    ), -2)
-    q = np.take_along_axis(c, k[..., None, None], -2)[..., 0, :]
-    q = normalize(q)
-    return np.where(q[..., 3:4] < 0, -q, q)
+    q = np.empty(m.shape[:-2] + (4,))
+    q[..., 0] = np.copysign(np.sqrt(np.maximum(0.0, 1.0 + m00 - m11 - m22)), m[..., 2, 1] - m[..., 1, 2])
+    q[..., 1] = np.copysign(np.sqrt(np.maximum(0.0, 1.0 - m00 + m11 - m22)), m[..., 0, 2] - m[..., 2, 0])
+    q[..., 2] = np.copysign(np.sqrt(np.maximum(0.0, 1.0 - m00 - m11 + m22)), m[..., 1, 0] - m[..., 0, 1])
+    q[..., 3] = np.sqrt(np.maximum(0.0, 1.0 + m00 + m11 + m22))
+    return q / np.maximum(np.sqrt((q * q).sum(-1, keepdims=True)), _EPS)
 
 
 def from_axis_angle(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
@@ -116,7 +131,7 @@ def any_perpendicular(v: np.ndarray) -> np.ndarray:
     v = np.asarray(v, dtype=np.float64)
     a = np.where(np.abs(v[..., :1]) < 0.9, np.array([1.0, 0, 0]), np.array([0, 1.0, 0]))
     p = cross(v, a)
-    return p / np.maximum(np.linalg.norm(p, axis=-1, keepdims=True), _EPS)
+    return p / np.maximum(_norm(p, True), _EPS)
 
 
 def from_two_vectors(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -126,9 +141,9 @@ def from_two_vectors(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """
     a = np.asarray(a, dtype=np.float64)
     b = np.asarray(b, dtype=np.float64)
-    a = a / np.maximum(np.linalg.norm(a, axis=-1, keepdims=True), _EPS)
-    b = b / np.maximum(np.linalg.norm(b, axis=-1, keepdims=True), _EPS)
-    d = np.sum(a * b, axis=-1, keepdims=True)
+    a = a / np.maximum(_norm(a, True), _EPS)
+    b = b / np.maximum(_norm(b, True), _EPS)
+    d = (a * b).sum(-1, keepdims=True)
     c = cross(a, b)
     q = np.concatenate((c, 1.0 + d), axis=-1)
     opposite = (1.0 + d) < 1e-9
@@ -141,7 +156,7 @@ def from_two_vectors(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def angle(q: np.ndarray) -> np.ndarray:
     """Rotation angle in radians, in [0, π]."""
     q = normalize(q)
-    return 2.0 * np.arctan2(np.linalg.norm(q[..., :3], axis=-1), np.abs(q[..., 3]))
+    return 2.0 * np.arctan2(_norm(q[..., :3]), np.abs(q[..., 3]))
 
 
 def angle_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -154,7 +169,7 @@ def power(q: np.ndarray, t: float | np.ndarray) -> np.ndarray:
     q = normalize(q)
     q = np.where(q[..., 3:4] < 0, -q, q)
     v = q[..., :3]
-    s = np.linalg.norm(v, axis=-1, keepdims=True)
+    s = _norm(v, True)
     half = np.arctan2(s, q[..., 3:4])
     axis = v / np.maximum(s, _EPS)
     th = half * np.asarray(t, dtype=np.float64)[..., None] if np.ndim(t) else half * t
@@ -171,9 +186,9 @@ def swing_twist(q: np.ndarray, axis: np.ndarray) -> tuple[np.ndarray, np.ndarray
     ``q = twist ⊗ swing`` and ``twist`` a rotation about unit ``axis`` (same frame as ``q``)."""
     q = np.asarray(q, dtype=np.float64)
     axis = np.asarray(axis, dtype=np.float64)
-    proj = np.sum(q[..., :3] * axis, axis=-1, keepdims=True) * axis
+    proj = (q[..., :3] * axis).sum(-1, keepdims=True) * axis
     tw = np.concatenate((proj, q[..., 3:4]), axis=-1)
-    n = np.linalg.norm(tw, axis=-1, keepdims=True)
+    n = _norm(tw, True)
     tw = np.where(n < 1e-9, identity(q.shape[:-1]), tw / np.maximum(n, _EPS))
     return tw, mul(conj(tw), q)
 
@@ -187,8 +202,8 @@ def make_continuous(q: np.ndarray, prev: np.ndarray | None = None) -> np.ndarray
     if q.shape[0] == 0:
         return q
     if prev is not None:
-        q[0] = np.where(np.sum(q[0] * prev, -1, keepdims=True) < 0, -q[0], q[0])
-    d = np.sum(q[1:] * q[:-1], axis=-1)
+        q[0] = np.where((q[0] * prev).sum(-1, keepdims=True) < 0, -q[0], q[0])
+    d = (q[1:] * q[:-1]).sum(-1)
     flips = np.concatenate((np.zeros((1,) + d.shape[1:], dtype=bool), d < 0), axis=0)
     parity = np.cumsum(flips, axis=0) % 2 == 1
     return np.where(parity[..., None], -q, q)

@@ -71,23 +71,34 @@ def _mid(p: np.ndarray, a: int, b: int) -> np.ndarray:
     return 0.5 * (p[..., a, :] + p[..., b, :])
 
 
-def _basis_vectors(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Primary and secondary vectors ``(..., 7, 3)`` for hips, torso top, head, hands, feet."""
-    mid_hip = _mid(p, L.LEFT_HIP, L.RIGHT_HIP)
-    up = _mid(p, L.LEFT_SHOULDER, L.RIGHT_SHOULDER) - mid_hip
-    mid_ear = _mid(p, L.LEFT_EAR, L.RIGHT_EAR)
-    face = (p[..., L.NOSE, :] + p[..., L.LEFT_EYE, :] + p[..., L.RIGHT_EYE, :]) / 3.0 - mid_ear
-    prim = [p[..., L.LEFT_HIP, :] - p[..., L.RIGHT_HIP, :],
-            p[..., L.LEFT_SHOULDER, :] - p[..., L.RIGHT_SHOULDER, :],
-            p[..., L.LEFT_EAR, :] - p[..., L.RIGHT_EAR, :]]
-    sec = [up, up, face]
+def _combo(*terms: tuple[float, int]) -> np.ndarray:
+    """A row of landmark weights: ``sum(w · p[i])`` as a (33,) vector."""
+    row = np.zeros(L.COUNT)
+    for w, i in terms:
+        row[i] += w
+    return row
+
+
+def _vector_weights() -> np.ndarray:
+    """``(22, 33)``: every landmark vector the solver uses, as a linear map of the 33 points.
+
+    Rows 0–6: primary vectors of the hips, torso top, head, hands, feet bases; 7–13 their secondary
+    vectors; 14–17 upper limb bones (joint a→b); 18–21 lower limb bones (b→c).
+    """
+    h, s_ = 0.5, 1.0 / 3.0
+    up = _combo((h, L.LEFT_SHOULDER), (h, L.RIGHT_SHOULDER), (-h, L.LEFT_HIP), (-h, L.RIGHT_HIP))
+    prim = [_combo((1, L.LEFT_HIP), (-1, L.RIGHT_HIP)), _combo((1, L.LEFT_SHOULDER), (-1, L.RIGHT_SHOULDER)),
+            _combo((1, L.LEFT_EAR), (-1, L.RIGHT_EAR))]
+    sec = [up, up, _combo((s_, L.NOSE), (s_, L.LEFT_EYE), (s_, L.RIGHT_EYE), (-h, L.LEFT_EAR), (-h, L.RIGHT_EAR))]
     for w, i, k in ((L.LEFT_WRIST, L.LEFT_INDEX, L.LEFT_PINKY), (L.RIGHT_WRIST, L.RIGHT_INDEX, L.RIGHT_PINKY)):
-        prim.append(_mid(p, i, k) - p[..., w, :])
-        sec.append(p[..., i, :] - p[..., k, :])
-    for a, h, t in ((L.LEFT_ANKLE, L.LEFT_HEEL, L.LEFT_FOOT_INDEX), (L.RIGHT_ANKLE, L.RIGHT_HEEL, L.RIGHT_FOOT_INDEX)):
-        prim.append(p[..., t, :] - p[..., h, :])
-        sec.append(p[..., a, :] - p[..., h, :])
-    return np.stack(prim, axis=-2), np.stack(sec, axis=-2)
+        prim.append(_combo((h, i), (h, k), (-1, w)))
+        sec.append(_combo((1, i), (-1, k)))
+    for a, hl, t in ((L.LEFT_ANKLE, L.LEFT_HEEL, L.LEFT_FOOT_INDEX), (L.RIGHT_ANKLE, L.RIGHT_HEEL, L.RIGHT_FOOT_INDEX)):
+        prim.append(_combo((1, t), (-1, hl)))
+        sec.append(_combo((1, a), (-1, hl)))
+    upper = [_combo((1, b), (-1, a)) for a, b, _ in _LIMB_JOINTS]
+    lower = [_combo((1, c), (-1, b)) for _, b, c in _LIMB_JOINTS]
+    return np.stack(prim + sec + upper + lower)
 
 
 _B_HIPS, _B_TOP, _B_HEAD, _B_LHAND, _B_RHAND, _B_LFOOT, _B_RFOOT = range(7)
@@ -99,27 +110,33 @@ _LIMBS = (
     ("left", "UpperLeg", "LowerLeg", "Foot", (L.LEFT_HIP, L.LEFT_KNEE, L.LEFT_ANKLE), (1.0, 0.0, 0.0)),
     ("right", "UpperLeg", "LowerLeg", "Foot", (L.RIGHT_HIP, L.RIGHT_KNEE, L.RIGHT_ANKLE), (1.0, 0.0, 0.0)),
 )
-_LIMB_A = np.array([lm[4][0] for lm in _LIMBS])
-_LIMB_B = np.array([lm[4][1] for lm in _LIMBS])
-_LIMB_C = np.array([lm[4][2] for lm in _LIMBS])
+_LIMB_JOINTS = [lm[4] for lm in _LIMBS]
+_LIMB_A = np.array([j[0] for j in _LIMB_JOINTS])
+_LIMB_B = np.array([j[1] for j in _LIMB_JOINTS])
+_LIMB_C = np.array([j[2] for j in _LIMB_JOINTS])
+_WEIGHTS = _vector_weights()
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
+    return v / np.maximum(np.sqrt((v * v).sum(-1, keepdims=True)), 1e-12)
 
 
 def _frame_matrix(primary: np.ndarray, secondary: np.ndarray) -> np.ndarray:
     """Orthonormal frames ``(..., 3, 3)``, columns (e1 ∥ primary, e2 ⊥ e1 toward secondary, e1×e2)."""
     e1 = _unit(primary)
-    e2 = _unit(secondary - np.sum(secondary * e1, -1, keepdims=True) * e1)
-    return np.stack((e1, e2, quat.cross(e1, e2)), axis=-1)
+    e2 = _unit(secondary - (secondary * e1).sum(-1, keepdims=True) * e1)
+    out = np.empty(e1.shape + (3,))
+    out[..., 0] = e1
+    out[..., 1] = e2
+    out[..., 2] = quat.cross(e1, e2)
+    return out
 
 
 def _transport(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Rotation matrices ``(..., 3, 3)`` of the minimal rotation taking unit ``a`` to unit ``b``:
     ``c·I + [v]× + v vᵀ / (1 + c)`` with ``v = a × b``, ``c = a · b``."""
     v = quat.cross(a, b)
-    c = np.sum(a * b, -1)
+    c = (a * b).sum(-1)
     m = v[..., :, None] * (v[..., None, :] / np.maximum(1.0 + c, 1e-6)[..., None, None])
     m[..., 0, 0] += c
     m[..., 1, 1] += c
@@ -157,6 +174,7 @@ class _Rig:
 
     skel: Skeleton
     rest_frames: np.ndarray        # (7, 3, 3) rest bases of hips, top, head, hands, feet
+    rest_frames_t: np.ndarray      # their transposes (inverses)
     limb_u0: np.ndarray            # (4, 3) rest upper-bone directions
     limb_f0: np.ndarray            # (4, 3) rest lower-bone directions
     limb_h: np.ndarray             # (4, 3) rest hinge axes (⊥ u0)
@@ -168,7 +186,7 @@ class _Rig:
     shoulders: list[int]
     limb_bones: np.ndarray         # (4, 3) indices of upper, lower, end bones
     toes: list[int]
-    groups: list[np.ndarray]       # per bone: landmark indices whose visibility gates it
+    gate: np.ndarray               # (33, B): 1 where a landmark's visibility gates a bone
     leg_chain: float               # hip→knee→ankle, rest, metres
     ground_offset: float           # rest height of the heel landmarks above y = 0
 
@@ -176,13 +194,13 @@ class _Rig:
 def _build_rig(skel: Skeleton) -> _Rig:
     ix = skel.index
     m = skel.markers
-    prim, sec = _basis_vectors(m)
-    rest_frames = _frame_matrix(prim, sec)
-    u0 = _unit(m[_LIMB_B] - m[_LIMB_A])
-    f0 = _unit(m[_LIMB_C] - m[_LIMB_B])
+    vec = _WEIGHTS @ m
+    rest_frames = _frame_matrix(vec[0:7], vec[7:14])
+    u0 = _unit(vec[14:18])
+    f0 = _unit(vec[18:22])
     h = np.array([lm[5] for lm in _LIMBS])
-    h = _unit(h - np.sum(h * u0, -1, keepdims=True) * u0)
-    hinge = _unit(h - np.sum(h * f0, -1, keepdims=True) * f0)
+    h = _unit(h - (h * u0).sum(-1, keepdims=True) * u0)
+    hinge = _unit(h - (h * f0).sum(-1, keepdims=True) * f0)
     limb_bones = np.array([[ix[s + a], ix[s + b], ix[s + c]] for s, a, b, c, _, _ in _LIMBS])
     torso = [ix[n] for n in ("spine", "chest", "upperChest") if n in ix]
     groups: list[np.ndarray] = [np.zeros(0, dtype=int)] * len(skel.names)
@@ -202,10 +220,11 @@ def _build_rig(skel: Skeleton) -> _Rig:
     legs = [np.linalg.norm(m[L.LEFT_KNEE] - m[L.LEFT_HIP]) + np.linalg.norm(m[L.LEFT_ANKLE] - m[L.LEFT_KNEE]),
             np.linalg.norm(m[L.RIGHT_KNEE] - m[L.RIGHT_HIP]) + np.linalg.norm(m[L.RIGHT_ANKLE] - m[L.RIGHT_KNEE])]
     return _Rig(
-        skel=skel, rest_frames=rest_frames, limb_u0=u0, limb_f0=f0, limb_h=h, limb_hinge=hinge,
+        skel=skel, rest_frames=rest_frames, rest_frames_t=np.swapaxes(rest_frames, -1, -2).copy(), limb_u0=u0, limb_f0=f0, limb_h=h, limb_hinge=hinge,
         limb_rest_frames=_frame_matrix(u0, h), torso=torso, neck=ix.get("neck"), head=ix["head"],
         shoulders=[ix[n] for n in ("leftShoulder", "rightShoulder") if n in ix], limb_bones=limb_bones,
-        toes=[ix[n] for n in ("leftToes", "rightToes") if n in ix], groups=groups,
+        toes=[ix[n] for n in ("leftToes", "rightToes") if n in ix],
+        gate=np.stack([np.isin(np.arange(L.COUNT), g).astype(np.float64) for g in groups], axis=1),
         leg_chain=float(np.mean(legs)),
         ground_offset=float(np.mean(m[[L.LEFT_HEEL, L.RIGHT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_FOOT_INDEX], 1])),
     )
@@ -237,8 +256,8 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     ident = quat.identity()
 
     # Absolute frames → world rotations.
-    prim, sec = _basis_vectors(pts)
-    R = _frame_matrix(prim, sec) @ np.swapaxes(rig.rest_frames, -1, -2)
+    vec = _WEIGHTS @ pts                                           # (N, 22, 3)
+    R = _frame_matrix(vec[:, 0:7], vec[:, 7:14]) @ rig.rest_frames_t
     qw = quat.from_matrix(R)                                      # (N, 7, 4)
     q_hips, q_top, q_head = qw[:, _B_HIPS], qw[:, _B_TOP], qw[:, _B_HEAD]
     local = np.empty((N, B, 4))
@@ -258,8 +277,9 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
 
     # Limbs: directions, hinge planes, roll references.
     vis_ok = (vis >= cfg.visibility_threshold) & tracked[:, None]
-    u = _unit(pts[:, _LIMB_B] - pts[:, _LIMB_A])                   # (N, 4, 3)
-    f = _unit(pts[:, _LIMB_C] - pts[:, _LIMB_B])
+    seg_len = np.sqrt((vec[:, 14:22] * vec[:, 14:22]).sum(-1))     # (N, 8) limb bone lengths
+    u = vec[:, 14:18] / np.maximum(seg_len[:, :4, None], 1e-12)    # (N, 4, 3)
+    f = vec[:, 18:22] / np.maximum(seg_len[:, 4:, None], 1e-12)
     valid = vis_ok[:, _LIMB_A] & vis_ok[:, _LIMB_B]
     plane_ok = valid & vis_ok[:, _LIMB_C]
     if not valid.all():
@@ -271,11 +291,11 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     parent_q = np.stack((q_top, q_top, q_hips, q_hips), axis=1)  # (N, 4, 4)
     body_ref = quat.rotate(parent_q, rig.limb_h)                 # first-frame / fallback roll
     cross = quat.cross(u, f)
-    s = np.linalg.norm(cross, axis=-1)
+    s = np.sqrt((cross * cross).sum(-1))
     n = cross / np.maximum(s, 1e-12)[..., None]
     # Knees cannot roll the thigh by 180°: a plane normal against the hips' lateral axis is a
     # hyperextended knee, not a flipped leg.
-    flip = np.sum(n[:, 2:] * body_ref[:, 2:], -1) < 0
+    flip = (n[:, 2:] * body_ref[:, 2:]).sum(-1) < 0
     n[:, 2:] = np.where(flip[..., None], -n[:, 2:], n[:, 2:])
     lo, hi = np.sin(np.radians(np.array([cfg.arm_roll_blend_deg] * 2 + [cfg.leg_roll_blend_deg] * 2))).T
     w = smoothstep((s - lo) / (hi - lo), 0.0, 1.0) * plane_ok
@@ -296,16 +316,16 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     else:
         r = _affine_scan(A, b, r0)
     st.prev_u, st.roll = u[-1].copy(), r[-1].copy()
-    r_perp = r - np.sum(r * u, -1, keepdims=True) * u
-    weak = np.linalg.norm(r_perp, axis=-1) < 1e-6
+    r_perp = r - (r * u).sum(-1, keepdims=True) * u
+    weak = (r_perp * r_perp).sum(-1) < 1e-12
     if weak.any():
-        r_perp = np.where(weak[..., None], body_ref - np.sum(body_ref * u, -1, keepdims=True) * u, r_perp)
+        r_perp = np.where(weak[..., None], body_ref - (body_ref * u).sum(-1, keepdims=True) * u, r_perp)
     R_up = _frame_matrix(u, r_perp) @ np.swapaxes(rig.limb_rest_frames, -1, -2)
     q_up = quat.from_matrix(R_up)                                # (N, 4, 4) world
     # Hinge angle of the lower bone in the upper bone's frame.
     f_l = quat.rotate(quat.conj(q_up), f)
     f0 = rig.limb_f0
-    ang = np.arctan2(np.sum(rig.limb_hinge * quat.cross(f0, f_l), -1), np.sum(f0 * f_l, -1))
+    ang = np.arctan2((rig.limb_hinge * quat.cross(f0, f_l)).sum(-1), (f0 * f_l).sum(-1))
     max_ang = np.radians([cfg.elbow_max_deg] * 2 + [cfg.knee_max_deg] * 2)
     ang = np.clip(ang, 0.0, max_ang)
     q_hinge = quat.from_axis_angle(rig.limb_hinge, ang)
@@ -321,7 +341,7 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     local[:, end_i[2:]] = q_end_rel[:, 2:]
 
     # Low visibility: hold the last good local rotation, then ease to rest.
-    good = np.stack([vis_ok[:, g].all(axis=1) if len(g) else tracked for g in rig.groups], axis=1)  # (N, B)
+    good = ((~vis_ok).astype(np.float64) @ rig.gate == 0) & tracked[:, None]   # (N, B)
     if st.last_good is None:
         st.last_good, st.t_good = quat.identity((B,)), np.full(B, -np.inf)
     if not good.all():
@@ -346,15 +366,15 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     # Hips position: rest height, or the lowest visible foot landmark put on the ground.
     hips = np.tile(skel.rest[0], (N, 1))
     if cfg.grounding:
-        legs = (np.linalg.norm(pts[:, _LIMB_B[2:]] - pts[:, _LIMB_A[2:]], axis=-1)
-                + np.linalg.norm(pts[:, _LIMB_C[2:]] - pts[:, _LIMB_B[2:]], axis=-1))   # (N, 2)
+        legs = seg_len[:, 2:4] + seg_len[:, 6:8]                  # (N, 2) hip→knee→ankle
         legs_ok = valid[:, 2:] & vis_ok[:, _LIMB_C[2:]]
         feet = [L.LEFT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_HEEL, L.RIGHT_FOOT_INDEX]
         mid_hip = _mid(pts, L.LEFT_HIP, L.RIGHT_HIP)
         fy = np.where(vis_ok[:, feet], pts[:, feet, 1] - mid_hip[:, None, 1], np.inf).min(axis=1)
-        person_leg = np.where(legs_ok, legs, np.nan)
-        have = np.isfinite(fy) & legs_ok.any(axis=1)
-        scale = rig.leg_chain / np.where(have, np.nanmean(np.where(have[:, None], person_leg, 1.0), axis=1), 1.0)
+        n_ok = legs_ok.sum(axis=1)
+        have = np.isfinite(fy) & (n_ok > 0)
+        person_leg = (legs * legs_ok).sum(axis=1) / np.maximum(n_ok, 1)
+        scale = rig.leg_chain / np.where(have, np.maximum(person_leg, 1e-6), 1.0)
         # The hips bone sits above the hip joints' midpoint; carry that offset with the pelvis.
         above = quat.rotate(q_hips, skel.rest[0] - 0.5 * (skel.markers[L.LEFT_HIP] + skel.markers[L.RIGHT_HIP]))
         y = -fy * scale + rig.ground_offset + above[:, 1]
