@@ -37,9 +37,10 @@ class PoseHeader:
 
 def pose_to_json(pose: Pose) -> dict:
     """The contract's frame object. Rotations rounded to 7 decimals (≈ 1e-5 degrees)."""
-    rots = {n: [round(float(v), 7) for v in pose.rotations[i]] for i, n in enumerate(pose.bones)}
+    rows = np.round(pose.rotations, 7).tolist()
+    rots = dict(zip(pose.bones, rows))
     return {"t": round(float(pose.t), 6), "tracked": bool(pose.tracked),
-            "hips_position": [round(float(v), 6) for v in pose.hips_position], "rotations": rots}
+            "hips_position": np.round(pose.hips_position, 6).tolist(), "rotations": rots}
 
 
 def pose_from_json(obj) -> Pose:

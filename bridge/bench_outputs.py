@@ -1,0 +1,195 @@
+"""``posebridge bench outputs``: what one frame costs the solve loop to send (VMC + WebSocket).
+
+Measures, on the calling thread, ``VmcSender.send`` (encode every solved bone, one datagram set
+to each target over loopback UDP) and ``WsServer.publish`` (encode the pose message once, hand it
+to the server thread) with real receivers attached — UDP sockets and WebSocket clients in another
+process. Two runs: paced at the solve rate (what the live loop sees: caches go cold between
+frames, more so on a busy machine) and back to back (the warm cost). Prints median and p95 in
+milliseconds. Target: median ≤ 0.3 ms for both outputs together, judged on the paced run.
+"""
+from __future__ import annotations
+
+import argparse
+import asyncio
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from bridge.vmc_sender import VmcSender
+from bridge.ws_server import WsServer
+from core import quat
+from core.pose import Pose
+from core.skeleton import default_skeleton
+from protocols.pose_file import PoseHeader
+from protocols.ws_messages import hello_message
+
+TARGET_MS = 0.3
+
+
+def _poses(n: int) -> list[Pose]:
+    """Random but plausible poses of every solved bone of the default skeleton."""
+    skel = default_skeleton()
+    rng = np.random.default_rng(0)
+    out = []
+    for k in range(n):
+        q = quat.normalize(np.concatenate([rng.normal(scale=0.3, size=(len(skel.names), 3)),
+                                           np.ones((len(skel.names), 1))], axis=1))
+        out.append(Pose(k / 60, True, skel.names, q, skel.rest[0] + rng.normal(scale=0.02, size=3)))
+    return out
+
+
+async def _readers(url: str | None, n_ws: int, n_udp: int) -> None:
+    """The receiving end, run in a process of its own (``python -c``): ``n_udp`` UDP sockets and
+    ``n_ws`` WebSocket clients that count what they get. Prints ``READY port…`` once all are
+    connected, then, when a line arrives on stdin, one JSON line ``{"ws": [...], "udp": [...]}``."""
+    import json
+    import sys
+
+    from websockets.asyncio.client import connect
+
+    loop = asyncio.get_running_loop()
+    udp_counts = [0] * n_udp
+    ws_counts = [0] * n_ws
+
+    class Count(asyncio.DatagramProtocol):
+        def __init__(self, i):
+            self.i = i
+
+        def datagram_received(self, data, addr):
+            udp_counts[self.i] += 1
+
+    ports = []
+    for i in range(n_udp):
+        tr, _ = await loop.create_datagram_endpoint(lambda i=i: Count(i), local_addr=("127.0.0.1", 0))
+        ports.append(tr.get_extra_info("sockname")[1])
+    stop = asyncio.Event()
+    ready = [asyncio.Event() for _ in range(n_ws)]
+
+    async def one(i):
+        async with connect(url) as ws:
+            json.loads(await ws.recv())  # hello
+            ready[i].set()
+            while not stop.is_set():
+                try:
+                    msg = await asyncio.wait_for(ws.recv(), 0.2)
+                except asyncio.TimeoutError:
+                    continue
+                if json.loads(msg)["type"] == "pose":
+                    ws_counts[i] += 1
+
+    tasks = [asyncio.create_task(one(i)) for i in range(n_ws)]
+    await asyncio.gather(*(r.wait() for r in ready))
+    print("READY", *ports, flush=True)
+    await loop.run_in_executor(None, sys.stdin.readline)
+    stop.set()
+    await asyncio.gather(*tasks)
+    print(json.dumps({"ws": ws_counts, "udp": udp_counts}), flush=True)
+
+
+class Readers:
+    """:func:`_readers` in a subprocess, so that receiving costs the measured process nothing
+    (in-process receiver threads would contend for the GIL and be measured with the sender)."""
+
+    def __init__(self, url: str | None, n_ws: int, n_udp: int = 0):
+        code = ("import asyncio, sys; from bridge.bench_outputs import _readers; "
+                "asyncio.run(_readers(sys.argv[1] if sys.argv[1] != '-' else None, int(sys.argv[2]), int(sys.argv[3])))")
+        self.proc = subprocess.Popen([sys.executable, "-c", code, url or "-", str(n_ws), str(n_udp)],
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+                                     cwd=Path(__file__).resolve().parents[1])
+        line = self.proc.stdout.readline().split()
+        if not line or line[0] != "READY":
+            self.proc.kill()
+            raise RuntimeError("the reader process did not start")
+        self.udp_ports = [int(p) for p in line[1:]]
+
+    def finish(self) -> dict:
+        """Stop reading; ``{"ws": [frames per client], "udp": [datagrams per socket]}``."""
+        import json
+        try:
+            self.proc.stdin.write("stop\n")
+            self.proc.stdin.flush()
+            out = json.loads(self.proc.stdout.readline())
+            self.proc.wait(10)
+            return out
+        finally:
+            self.proc.kill()
+
+
+def _stats(samples: list[float]) -> tuple[float, float]:
+    a = np.asarray(samples) * 1e3
+    return float(np.median(a)), float(np.percentile(a, 95))
+
+
+def _measure(vmc: VmcSender, ws: WsServer, poses: list[Pose], rate: float
+             ) -> tuple[list[float], list[float], list[float]]:
+    """Seconds spent in vmc.send, ws.publish and both, per frame, sending at ``rate`` (0: no pause)."""
+    t_vmc, t_ws, t_both = [], [], []
+    start = time.perf_counter()
+    for k, p in enumerate(poses):
+        if rate > 0:
+            delay = start + k / rate - time.perf_counter()
+            if delay > 0:
+                time.sleep(delay)
+        a = time.perf_counter()
+        vmc.send(p)
+        b = time.perf_counter()
+        ws.publish(p)
+        c = time.perf_counter()
+        t_vmc.append(b - a)
+        t_ws.append(c - b)
+        t_both.append(c - a)
+    return t_vmc, t_ws, t_both
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser(prog="posebridge bench outputs", description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=600, help="frames to send (default 600)")
+    ap.add_argument("--rate", type=float, default=60.0,
+                    help="frames per second of the paced run, judged against the target (default 60); "
+                         "a back-to-back run follows for reference; 0 = back to back only")
+    ap.add_argument("--vmc-targets", type=int, default=1, help="VMC receivers (default 1)")
+    ap.add_argument("--ws-clients", type=int, default=1, help="WebSocket clients (default 1)")
+    ap.add_argument("--check", action="store_true", help=f"exit 1 when the median exceeds {TARGET_MS} ms")
+    args = ap.parse_args(argv)
+    if args.frames < 1 or args.vmc_targets < 1 or args.ws_clients < 0 or args.rate < 0:
+        print("posebridge: error: --frames and --vmc-targets must be ≥ 1, --ws-clients and --rate ≥ 0")
+        return 2
+
+    poses = _poses(args.frames)
+    skel = default_skeleton()
+    ws = WsServer("127.0.0.1", 0, None, hello_message(PoseHeader())).start()
+    vmc = None
+    readers = Readers(ws.ws_url, args.ws_clients, args.vmc_targets)
+    runs: dict[str, tuple[list, list, list]] = {}
+    try:
+        vmc = VmcSender([("127.0.0.1", p) for p in readers.udp_ports], skel)
+        for p in poses[:30]:  # warm-up: caches, first-frame layouts
+            vmc.send(p)
+            ws.publish(p)
+        plan = ([(f"paced at {args.rate:g} fps", args.rate)] if args.rate > 0 else []) + [("back to back", 0.0)]
+        for label, rate in plan:
+            runs[label] = _measure(vmc, ws, poses, rate)
+            time.sleep(0.3)
+    finally:
+        got = readers.finish()
+        ws.stop()
+        if vmc is not None:
+            vmc.close()
+
+    print(f"posebridge bench outputs: {args.frames} frames of {len(skel.names)} bones, "
+          f"{args.vmc_targets} VMC target(s), {args.ws_clients} WebSocket client(s) in another process")
+    verdicts = []
+    for label, (t_vmc, t_ws, t_both) in runs.items():
+        print(f"  {label}:")
+        for name, samples in (("VMC send", t_vmc), ("WebSocket publish", t_ws), ("both outputs", t_both)):
+            med, p95 = _stats(samples)
+            print(f"    {name:<18} median {med:.3f} ms   p95 {p95:.3f} ms")
+        verdicts.append(_stats(t_both)[0])
+    print(f"  received: {sum(got['udp'])} VMC datagrams, {sum(got['ws'])} WebSocket frames")
+    med = verdicts[0]
+    print(f"  target: median ≤ {TARGET_MS} ms for both outputs ({next(iter(runs))}): "
+          f"{'ok' if med <= TARGET_MS else 'OVER'} ({med:.3f} ms)")
+    return 1 if args.check and med > TARGET_MS else 0

@@ -1,0 +1,200 @@
+"""VMC protocol (OSC over UDP) Performer messages, sans I/O: Pose + Skeleton → datagrams (bytes).
+
+We are a VMC *Performer*: every frame we send the whole body to a *Marionette* (VSeeFace, Warudo,
+VNyan, VMagicMirror, EVMC4U …), see INTEROP.md and protocol.vmc.info (v3.1).
+
+Per frame, in this order, packed into as few OSC bundles as fit in :data:`MAX_DATAGRAM` bytes:
+
+- ``/VMC/Ext/Root/Pos`` s "root", f px py pz, f qx qy qz qw (the profile's root pose, Unity frame)
+- ``/VMC/Ext/Bone/Pos`` s HumanBodyBones name, f px py pz, f qx qy qz qw — for every bone of the
+  pose, its **local** pose in Unity's frame: the position is the avatar's rest local translation
+  (``Skeleton.rest_local``; receivers that sync positions collapse the body when fed zeros), the
+  hips position is the pose's ``hips_position`` (rest height included), the rotation the pose's
+  local rotation of the normalized bone.
+- ``/VMC/Ext/OK`` i 1 [, i calibration state, i calibration mode, i tracking status]
+- ``/VMC/Ext/T`` f seconds since the sender started (never Unix time: as float32, 1.6e9 has a
+  128 s resolution and VSeeFace ignores such senders).
+
+Frames: the pose is VRM1 normalized (right-handed, +Y up, faces +Z, +X = avatar's left); VMC is
+Unity (left-handed, +Y up, faces +Z, +X = avatar's right). The conversion is
+``core.frames.vrm1_to_unity_position`` ``(−x, y, z)`` and ``vrm1_to_unity_rotation``
+``(x, −y, −z, w)``. Units: metres, seconds. Every float is an OSC ``f`` (big-endian float32).
+
+Receiver profiles (:data:`PROFILES`) — where today's Marionettes differ (INTEROP.md):
+
+``default``
+    The VMC spec's form: root identity at the origin, ``/VMC/Ext/OK 1`` only, Unity local
+    rotations of normalized bones — what VSeeFace and EVMC4U apply (VSeeFace shows VRM 0 avatars
+    only; the Unity rotations are the same for VRM 0 and 1). Bone positions are always the rest
+    translations because EVMC4U syncs positions by default and collapses an avatar fed zeros.
+``extended``
+    ``/VMC/Ext/OK 1, 3, 0, tracking`` (the spec's optional calibration state "calibrated",
+    calibration mode "normal", tracking status 1/0 from ``Pose.tracked``) for receivers that act on
+    tracking loss. Receivers must ignore extra arguments, but the short form is what every one of
+    them handles, hence not the default.
+``vnyan+z``
+    The root turned 180° about Y. XR Animator ships per-app modes for root facing (VSeeFace,
+    Warudo, VNyan, "VNyan +Z"); this is our reading of the last one, not checked against VNyan
+    itself. Bones are unchanged.
+"""
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass
+
+import numpy as np
+
+from core.bones import UNITY_NAME
+from core.frames import vrm1_to_unity_position, vrm1_to_unity_rotation
+from core.pose import Pose
+from core.skeleton import Skeleton
+
+#: Keep every datagram within one Ethernet MTU (INTEROP.md: ~1500 bytes).
+MAX_DATAGRAM = 1500
+DEFAULT_PORT = 39539
+
+_BUNDLE_HEAD = b"#bundle\x00" + struct.pack(">Q", 1)  # time tag 1 = "immediately"
+
+
+def osc_string(s: str) -> bytes:
+    """An OSC string: ASCII, NUL-terminated, padded to a multiple of 4 bytes."""
+    b = s.encode("ascii") + b"\x00"
+    return b + b"\x00" * (-len(b) % 4)
+
+
+def osc_message(address: str, tags: str, *args) -> bytes:
+    """One OSC message; ``tags`` without the comma, of ``s`` / ``f`` / ``i`` only."""
+    out = [osc_string(address), osc_string("," + tags)]
+    for tag, a in zip(tags, args, strict=True):
+        if tag == "s":
+            out.append(osc_string(a))
+        elif tag == "f":
+            out.append(struct.pack(">f", a))
+        elif tag == "i":
+            out.append(struct.pack(">i", a))
+        else:
+            raise ValueError(f"unsupported OSC type tag {tag!r}")
+    return b"".join(out)
+
+
+def osc_bundle(messages: list[bytes]) -> bytes:
+    """An OSC bundle (time tag "immediately") holding ``messages``."""
+    return _BUNDLE_HEAD + b"".join(struct.pack(">i", len(m)) + m for m in messages)
+
+
+@dataclass(frozen=True)
+class VmcProfile:
+    """How one kind of receiver wants the stream.
+
+    root_rotation: Unity-frame quaternion ``[x, y, z, w]`` sent in ``/VMC/Ext/Root/Pos``.
+    extended_ok: send calibration state/mode and tracking status with ``/VMC/Ext/OK``.
+    """
+
+    name: str
+    root_rotation: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    extended_ok: bool = False
+
+
+PROFILES: dict[str, VmcProfile] = {
+    "default": VmcProfile("default"),
+    "extended": VmcProfile("extended", extended_ok=True),
+    "vnyan+z": VmcProfile("vnyan+z", root_rotation=(0.0, 1.0, 0.0, 0.0)),
+}
+
+
+def get_profile(profile: str | VmcProfile) -> VmcProfile:
+    """A profile by name (or the profile itself); ValueError naming the choices otherwise."""
+    if isinstance(profile, VmcProfile):
+        return profile
+    try:
+        return PROFILES[profile]
+    except KeyError:
+        raise ValueError(f"unknown VMC profile {profile!r}: choose {', '.join(PROFILES)}") from None
+
+
+# Static byte prefixes: everything of a Bone/Pos message before its 7 floats.
+_BONE_PREFIX = osc_string("/VMC/Ext/Bone/Pos") + osc_string(",sfffffff")
+_ROOT_PREFIX = osc_string("/VMC/Ext/Root/Pos") + osc_string(",sfffffff") + osc_string("root")
+_T_PREFIX = osc_string("/VMC/Ext/T") + osc_string(",f")
+_BONE_SIZE_FLOATS = 7 * 4
+
+
+class VmcEncoder:
+    """Encodes poses of one skeleton into VMC datagrams. Reuse one per stream: layouts are cached.
+
+    skeleton: the avatar's rest skeleton (VRM1 normalized) whose ``rest_local`` are the positions.
+    profile: a name in :data:`PROFILES` or a :class:`VmcProfile`.
+    """
+
+    def __init__(self, skeleton: Skeleton, profile: str | VmcProfile = "default"):
+        self.skeleton = skeleton
+        self.profile = get_profile(profile)
+        root = struct.pack(">7f", 0.0, 0.0, 0.0, *self.profile.root_rotation)
+        self._root_msg = _ROOT_PREFIX + root
+        self._layouts: dict[tuple[str, ...], _Layout] = {}
+
+    def _layout(self, bones: tuple[str, ...]) -> "_Layout":
+        lay = self._layouts.get(bones)
+        if lay is None:
+            lay = self._layouts[bones] = _Layout(bones, self.skeleton, len(self._root_msg))
+        return lay
+
+    def encode(self, pose: Pose, t: float) -> list[bytes]:
+        """Datagrams for one frame. ``t``: seconds since the sender started (``/VMC/Ext/T``)."""
+        lay = self._layout(tuple(pose.bones))
+        # (B, 7) floats per bone: Unity local position, Unity local rotation, as big-endian float32.
+        data = lay.floats
+        data[:, 3:] = vrm1_to_unity_rotation(pose.rotations)
+        if lay.hips >= 0:
+            data[lay.hips, :3] = vrm1_to_unity_position(pose.hips_position)
+        raw = data.astype(">f4").tobytes()
+        msgs = [self._root_msg]
+        msgs += [p + raw[i * _BONE_SIZE_FLOATS:(i + 1) * _BONE_SIZE_FLOATS] for i, p in enumerate(lay.prefixes)]
+        msgs.append(self._ok(pose.tracked))
+        msgs.append(_T_PREFIX + struct.pack(">f", t))
+        return [osc_bundle(msgs[a:b]) for a, b in lay.groups]
+
+    def _ok(self, tracked: bool) -> bytes:
+        if self.profile.extended_ok:
+            return osc_message("/VMC/Ext/OK", "iiii", 1, 3, 0, 1 if tracked else 0)
+        return osc_message("/VMC/Ext/OK", "i", 1)
+
+
+class _Layout:
+    """Per bone list: message prefixes, rest positions and how messages split into bundles."""
+
+    def __init__(self, bones: tuple[str, ...], skeleton: Skeleton, root_size: int):
+        unknown = [b for b in bones if b not in UNITY_NAME]
+        if unknown:
+            raise ValueError(f"pose has bones without a Unity name: {', '.join(unknown)}")
+        self.prefixes = [_BONE_PREFIX + osc_string(UNITY_NAME[b]) for b in bones]
+        self.floats = np.zeros((len(bones), 7))
+        rest_local = skeleton.rest_local
+        for i, b in enumerate(bones):
+            # A bone the skeleton lacks keeps zero translation (only rotations matter for it).
+            if skeleton.has(b):
+                # "+ 0.0" turns the conversion's −0.0 into 0.0 (same value, tidier dumps).
+                self.floats[i, :3] = vrm1_to_unity_position(rest_local[skeleton.index[b]]) + 0.0
+        self.hips = bones.index("hips") if "hips" in bones else -1
+        ok_size = len(osc_message("/VMC/Ext/OK", "iiii", 1, 3, 0, 1))  # the longer form
+        t_size = len(_T_PREFIX) + 4
+        sizes = [root_size] + [len(p) + _BONE_SIZE_FLOATS for p in self.prefixes] + [ok_size, t_size]
+        self.groups = _pack(sizes, MAX_DATAGRAM - len(_BUNDLE_HEAD))
+
+
+def _pack(sizes: list[int], budget: int) -> list[tuple[int, int]]:
+    """Greedy, order-keeping split of bundle elements (each + its 4-byte size) into ≤ budget runs."""
+    groups, start, used = [], 0, 0
+    for i, s in enumerate(sizes):
+        s += 4
+        if used + s > budget and i > start:
+            groups.append((start, i))
+            start, used = i, 0
+        used += s
+    groups.append((start, len(sizes)))
+    return groups
+
+
+def encode_frame(pose: Pose, skeleton: Skeleton, t: float, profile: str | VmcProfile = "default") -> list[bytes]:
+    """One-shot :meth:`VmcEncoder.encode` (build a VmcEncoder for a stream instead)."""
+    return VmcEncoder(skeleton, profile).encode(pose, t)
