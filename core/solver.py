@@ -26,7 +26,7 @@ The same array code serves the live path (``Solver.solve``, one frame) and the o
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 

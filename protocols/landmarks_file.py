@@ -9,12 +9,13 @@ import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO, Iterator
+from typing import Iterator
 
 import numpy as np
 
 from core.landmarks import COUNT, LandmarkFrame, as_rows
 from protocols import FormatError
+from protocols.journal import JsonlJournal
 
 FORMAT = "posebridge.landmarks"
 VERSION = 1
@@ -199,33 +200,14 @@ def load_landmarks(path, fps: float | None = None, report: ReadReport | None = N
     return read_landmark_file(p, report)
 
 
-class LandmarkJournal:
+class LandmarkJournal(JsonlJournal):
     """Appends frames to a ``.landmarks.jsonl`` file, flushed each frame so a crash loses ≤ 1 frame."""
 
     def __init__(self, path: str | os.PathLike, header: LandmarkHeader):
-        self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._fh: IO[str] | None = open(self.path, "w", encoding="utf-8")
-        self._write_line(header.to_json())
-
-    def _write_line(self, obj: dict) -> None:
-        assert self._fh is not None
-        self._fh.write(json.dumps(obj, separators=(",", ":")) + "\n")
-        self._fh.flush()
+        super().__init__(path, header.to_json())
 
     def write(self, frame: LandmarkFrame) -> None:
-        self._write_line(frame_to_json(frame))
-
-    def close(self) -> None:
-        if self._fh is not None:
-            self._fh.close()
-            self._fh = None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
+        self.write_obj(frame_to_json(frame))
 
 
 def frames_to_arrays(frames: list[LandmarkFrame]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -9,13 +9,13 @@ import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO, Iterator
 
 import numpy as np
 
 from core.bones import BY_NAME, POSE_MINIMUM
 from core.pose import Pose
 from protocols import FormatError
+from protocols.journal import JsonlJournal
 from protocols.landmarks_file import ReadReport
 
 FORMAT = "posebridge.pose"
@@ -98,35 +98,11 @@ def read_pose_file(path, report: ReadReport | None = None) -> tuple[PoseHeader, 
     return header, poses
 
 
-class PoseJournal:
+class PoseJournal(JsonlJournal):
     """Appends poses to a ``.pose.jsonl``, flushed every frame."""
 
     def __init__(self, path: str | os.PathLike, header: PoseHeader):
-        self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._fh: IO[str] | None = open(self.path, "w", encoding="utf-8")
-        self._line(header.to_json())
-
-    def _line(self, obj: dict) -> None:
-        assert self._fh is not None
-        self._fh.write(json.dumps(obj, separators=(",", ":")) + "\n")
-        self._fh.flush()
+        super().__init__(path, header.to_json())
 
     def write(self, pose: Pose) -> None:
-        self._line(pose_to_json(pose))
-
-    def close(self) -> None:
-        if self._fh is not None:
-            self._fh.close()
-            self._fh = None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-
-def iter_pose_lines(poses: list[Pose]) -> Iterator[str]:
-    for p in poses:
-        yield json.dumps(pose_to_json(p), separators=(",", ":"))
+        self.write_obj(pose_to_json(pose))

@@ -1,7 +1,6 @@
 """The bone solver against ground truth: known poses → forward kinematics → landmarks → solve."""
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import numpy as np
