@@ -1,0 +1,123 @@
+"""The BlazePose GHUM 3D graph on onnxruntime: MediaPipe's PoseLandmarker (one person), IMAGE or VIDEO mode.
+
+IMAGE mode: every frame runs detector → ROI → landmark model, independently.
+VIDEO mode: the next frame's ROI comes from this frame's (unsmoothed) landmark rows 33 → 34 (hip
+centre → scale point), as in MediaPipe's Tasks PoseLandmarker; the detector runs only when there is no
+ROI or the landmark model's pose flag drops below 0.5. With ``smooth`` the output landmarks are
+filtered (MediaPipe's video-mode One Euro + visibility low-pass). The legacy Solutions graph also
+smoothed rows 33/34 before making the ROI; against MediaPipe's PoseLandmarker output on the shared
+footage that raises the world error from 6.1 to 9.8 mm median, so the Tasks behaviour is the one kept.
+
+Tracking is chaotic: a 0.001-px change of one ROI moves later frames' world landmarks by 5–10 mm
+(the crops sample on a 1/32-px grid), so VIDEO mode can only match MediaPipe statistically; IMAGE mode
+matches it to ~0.03 mm. Output frames: see :class:`core.landmarks.LandmarkFrame`.
+"""
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from core.landmarks import COUNT, LandmarkFrame
+from bridge.inference import detector as det_mod
+from bridge.inference import roi as roi_mod
+from bridge.inference.landmarker import PoseLandmarker
+from bridge.inference.models import ensure_models
+from bridge.inference.runtime import make_session
+from bridge.inference.smoothing import (ImageLandmarkSmoother, VisibilitySmoother, WorldLandmarkSmoother,
+                                        to_ns)
+
+POSE_PRESENCE_THRESHOLD = 0.5
+AUX_HIP, AUX_SCALE = 33, 34
+
+
+def _as_bgr(image: np.ndarray) -> np.ndarray:
+    """H×W×3 uint8 BGR (grey and BGRA accepted). The frame stays BGR: only the small model crops are
+    reordered to RGB (warping is per channel, so that is the same as converting the frame first)."""
+    if not isinstance(image, np.ndarray) or image.dtype != np.uint8:
+        raise ValueError("expected a uint8 image array (BGR)")
+    if image.ndim == 3 and image.shape[2] == 3:
+        return image
+    if image.ndim == 2:
+        return cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
+    if image.ndim == 3 and image.shape[2] == 4:
+        return cv2.cvtColor(image, cv2.COLOR_BGRA2BGR)
+    raise ValueError(f"expected an H×W×3 BGR image, got shape {image.shape}")
+
+
+class PoseEstimator:
+    """BlazePose on onnxruntime, matching MediaPipe's PoseLandmarker (full model, one pose).
+
+    mode: "video" (tracked, timestamps must increase) or "image" (independent frames).
+    threads: intra-op threads per session (None: onnxruntime's default, one per core).
+    provider: "cpu" (default), "cuda", "coreml", "directml", … where the installed onnxruntime has it.
+    smooth: in video mode, filter the output landmarks (One Euro + visibility low-pass) like MediaPipe.
+    """
+
+    def __init__(self, mode: str = "video", threads: int | None = None, provider: str | None = "cpu",
+                 smooth: bool = True):
+        mode = mode or "video"
+        provider = provider or "cpu"
+        if mode not in ("video", "image"):
+            raise ValueError(f"mode must be 'video' or 'image', not {mode!r}")
+        self.mode = mode
+        self.smooth = smooth and mode == "video"
+        paths = ensure_models()
+        self.detector = det_mod.PoseDetector(make_session(paths["pose_detection"], provider, threads))
+        self.landmarker = PoseLandmarker(make_session(paths["pose_landmark_full"], provider, threads,
+                                                      outputs=PoseLandmarker.FETCH))
+        self._rect: roi_mod.Rect | None = None
+        self._vis = VisibilitySmoother(0.1)
+        self._image = ImageLandmarkSmoother(0.05, 80.0, 1.0)
+        self._world = WorldLandmarkSmoother(0.1, 40.0, 1.0)
+        #: What the last call did: "detector", "tracked" or "none" (for benchmarks and tests).
+        self.last_path = "none"
+
+    def reset(self) -> None:
+        """Forget the tracked ROI and filter state (next frame runs the detector)."""
+        self._rect = None
+        for f in (self._vis, self._image, self._world):
+            f.reset()
+
+    def process(self, image_bgr: np.ndarray, t: float) -> LandmarkFrame:
+        """One frame → world (33, 5) and image (33, 5) rows, both None when no person was found.
+
+        ``t``: seconds; in video mode it must increase from call to call (filters use the rate).
+        """
+        bgr = _as_bgr(image_bgr)
+        h, w = bgr.shape[:2]
+        rect = self._rect if self.mode == "video" else None
+        self.last_path = "tracked"
+        if rect is None:
+            self.last_path = "detector"
+            det = self.detector.detect(bgr)
+            if det is None:
+                self.reset()
+                return LandmarkFrame(float(t), None, None)
+            rect = det_mod.detection_to_rect(det, w, h)
+        res = self.landmarker.run(bgr, rect)
+        if res.presence < POSE_PRESENCE_THRESHOLD:
+            self.reset()
+            return LandmarkFrame(float(t), None, None)
+        image, world = res.image, res.world
+        if self.mode == "video":
+            nxt = roi_mod.rect_from_alignment_points(image[AUX_HIP, :2], image[AUX_SCALE, :2], w, h)
+            self._rect = nxt = roi_mod.transform_rect(nxt, w, h)
+            if self.smooth:
+                t_ns = to_ns(t)
+                # MediaPipe scales the image filter by the next frame's ROI (mean side, px).
+                roi_scale = (nxt.width * w + nxt.height * h) / 2.0
+                image = self._image.apply(t_ns, self._vis.apply(image[:COUNT]), w, h, roi_scale)
+                world = self._world.apply(t_ns, world[:COUNT])
+                world[:, 3] = image[:, 3]  # the smoothed visibility, as MediaPipe copies it
+        return LandmarkFrame(float(t), np.ascontiguousarray(world[:COUNT]), np.ascontiguousarray(image[:COUNT]))
+
+    def close(self) -> None:
+        """Release the sessions."""
+        self.detector = None
+        self.landmarker = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
