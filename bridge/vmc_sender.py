@@ -11,7 +11,7 @@ import socket
 import time
 from dataclasses import dataclass
 
-from bridge.cli import UserError
+from bridge.errors import UserError
 from core.pose import Pose
 from core.skeleton import Skeleton
 from protocols.vmc import DEFAULT_PORT, VmcEncoder, VmcProfile

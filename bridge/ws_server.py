@@ -37,7 +37,7 @@ from websockets.datastructures import Headers
 from websockets.exceptions import ConnectionClosed
 from websockets.http11 import Request, Response
 
-from bridge.cli import UserError
+from bridge.errors import UserError
 from core.pose import Pose
 from protocols import ws_messages
 
@@ -156,7 +156,7 @@ class WsServer:
         self.host, self.port = host, int(port)
         self.token = token or None
         self.avatar_path = Path(avatar_path) if avatar_path is not None else None
-        self._hello = ws_messages.encode({"type": "hello", **{k: v for k, v in hello.items() if k != "type"}})
+        self._hello_obj = {"type": "hello", **{k: v for k, v in hello.items() if k != "type"}}
         self._status = status
         self._files = self._file_table()
         self._avatar_bytes: bytes | None = None
@@ -287,6 +287,16 @@ class WsServer:
             except RuntimeError:  # stopping
                 pass
 
+    def _hello_text(self) -> str:
+        """The hello, with the current telemetry (``"status"``) when a status callable is given."""
+        hello = self._hello_obj
+        if self._status is not None:
+            try:
+                hello = {**hello, "status": self._status()}
+            except Exception as exc:  # a broken status source must not refuse connections
+                hello = {**hello, "status": {"error": str(exc)}}
+        return ws_messages.encode(hello)
+
     def _fan_out(self, text: str) -> None:
         for c in self._clients:
             c.offer(text)
@@ -294,7 +304,7 @@ class WsServer:
     async def _handler(self, ws: ServerConnection) -> None:
         client = _Client(ws=ws)
         try:
-            await ws.send(self._hello)
+            await ws.send(self._hello_text())
             if self._latest is not None:  # a late joiner starts from the current frame
                 client.offer(self._latest)
             self._clients.add(client)

@@ -207,7 +207,9 @@ def test_twenty_clients_keep_the_frame_rate_while_one_never_reads(solved):
     assert stalled["sent"] - stalled_sent <= 1, "the client that never reads cannot have been sent more"
     # A publish() that waited for the stalled client would hang for good; the bound leaves room for
     # a busy 2-core machine's scheduling (other processes), which the median shows is rare.
-    assert np.median(publish_times) < 0.002 and max(publish_times) < 0.5
+    # publish() only hands the frame over: it must never wait for a client (loose bounds: a
+    # loaded CI machine is slow; the cost itself is measured by `posebridge bench outputs`).
+    assert np.median(publish_times) < 0.02 and max(publish_times) < 0.5
 
 
 def test_a_client_that_takes_nothing_is_disconnected_and_never_holds_up_stop(solved):

@@ -1,0 +1,660 @@
+"""The live pipeline: capture → inference → solve → send, one thread per stage, plus a recorder.
+
+Hand-offs between stages are :class:`LatestSlot`\\ s — a mailbox where a new frame replaces one
+the next stage has not taken yet. A slow stage therefore drops frames (counted as ``dropped_*``)
+instead of queueing them, so latency stays bounded, and since each slot has one producer, frames
+that do get through stay in order. Capture → inference and solve → send hold one frame; the
+solver's input holds up to ``solve_backlog`` (30: one second at 30 fps) so that a scheduling
+stall (a loaded 2-core machine) punches no holes into the journals: the solver is ~15× faster
+than the frame interval and drains such a backlog within tens of milliseconds, and being stateful (filters, roll
+continuity) it is better fed every frame; a solver that stays slow still drops, oldest first.
+Recording gets a FIFO queue drained by its own thread: journals hold every solved frame, and a
+slow disk never delays the live outputs.
+
+Faults are handled here, the same way for every source (see ``bridge.sources`` for the interface):
+
+- a live source (camera) that fails to open, raises, ends or keeps returning bad frames is closed
+  and reopened with exponential back-off (0.1 s … 1 s); meanwhile the solver is fed untracked
+  frames ``LandmarkFrame(t, None)`` at the output rate, so the avatar holds and then eases to
+  rest while every output keeps streaming; frames resume when the source returns;
+- a file source ends the run at its end, or rewinds with ``loop`` (``t`` keeps increasing);
+- bad frames (not an image, NaN landmarks, inference errors) are skipped and counted;
+- an output or recorder that raises is counted and logged (rate-limited), never stops the loop.
+
+Times: ``t`` is seconds on the source's clock (files: the file's own timestamps, shifted by one
+period per loop; cameras: the pipeline's wall clock since start), non-decreasing through every
+stage. Latencies are ``time.perf_counter`` seconds recorded into :class:`~bridge.telemetry.Telemetry`.
+"""
+from __future__ import annotations
+
+import logging
+import queue
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Any, Callable, Generic, Iterable, Protocol, TypeVar
+
+import numpy as np
+
+from core.landmarks import COUNT, LandmarkFrame
+from core.pose import Pose
+from bridge.telemetry import Telemetry
+
+log = logging.getLogger("posebridge.pipeline")
+
+T = TypeVar("T")
+
+
+class Closed(Exception):
+    """The producer closed the slot and the last item has been taken."""
+
+
+class LatestSlot(Generic[T]):
+    """Latest-frame-wins hand-off between two threads (one producer, one consumer).
+
+    ``capacity`` 1 (the default): a new item replaces one not yet taken. A larger capacity keeps
+    that many items in order and drops the *oldest* when full — a short backlog that absorbs a
+    scheduling hiccup without holes in the journals, while a stage that stays slow still drops
+    frames instead of queueing them without bound.
+    """
+
+    def __init__(self, on_drop: Callable[[], None] | None = None, capacity: int = 1):
+        self._cond = threading.Condition()
+        self._items: deque[T] = deque()
+        self._capacity = max(1, int(capacity))
+        self._closed = False
+        self._on_drop = on_drop
+        self.dropped = 0
+
+    def put(self, item: T) -> None:
+        with self._cond:
+            if len(self._items) >= self._capacity:
+                self._items.popleft()
+                self.dropped += 1
+                if self._on_drop is not None:
+                    self._on_drop()
+            self._items.append(item)
+            self._cond.notify()
+
+    def get(self, timeout: float) -> T | None:
+        """The next item, or None after ``timeout`` seconds; raises Closed once closed and empty."""
+        with self._cond:
+            if not self._items and not self._closed:
+                self._cond.wait(timeout)
+            if self._items:
+                return self._items.popleft()
+            if self._closed:
+                raise Closed
+            return None
+
+    def pending(self) -> int:
+        with self._cond:
+            return len(self._items)
+
+    def close(self) -> None:
+        with self._cond:
+            self._closed = True
+            self._cond.notify_all()
+
+
+@dataclass
+class Item:
+    """A frame in flight: ``t`` source seconds, ``payload`` image / LandmarkFrame / Pose,
+    ``available`` the perf_counter instant the frame was available (start of capture→send)."""
+
+    seq: int
+    t: float
+    payload: Any
+    available: float
+    synthetic: bool = False
+
+
+class Output(Protocol):
+    """A live output: ``send(pose)`` must not block for long (UDP send, hand-off to a server)."""
+
+    name: str
+
+    def send(self, pose: Pose) -> None: ...
+
+
+@dataclass
+class FnOutput:
+    """Adapts any callable (``VmcSender.send``, ``WsServer.publish``) to :class:`Output`."""
+
+    name: str
+    send: Callable[[Pose], None]
+
+
+class Recorder(Protocol):
+    """A ``--record`` sink. ``close()`` finalizes the file (journals: close; .vrma/.vrm: write)."""
+
+    path: Any
+    wants_landmarks: bool
+
+    def write_landmarks(self, frame: LandmarkFrame) -> None: ...
+    def write_pose(self, pose: Pose) -> None: ...
+    def close(self) -> None: ...
+
+
+class Estimator(Protocol):
+    def process(self, image_bgr: np.ndarray, t: float) -> LandmarkFrame: ...
+
+
+class SolverLike(Protocol):
+    def solve(self, frame: LandmarkFrame) -> Pose: ...
+
+
+@dataclass
+class PipelineConfig:
+    """speed: replay speed of paced sources. loop: rewind files at their end.
+    out_fps: rate of untracked frames while a live source is down (the source's fps if None).
+    solve_backlog: frames the solver's input may hold (see LatestSlot); 1 = pure latest-wins.
+    max_wait_s: a camera/video frame that would wait longer than this for a busy inference stage
+    is dropped at once (None: keep the newest frame waiting, pure latest-wins).
+    stall_s: a live source silent this long counts as down. log_interval: telemetry line period
+    (0 = never)."""
+
+    speed: float = 1.0
+    loop: bool = False
+    out_fps: float | None = None
+    stall_s: float = 0.5
+    backoff_min: float = 0.1
+    backoff_max: float = 1.0
+    max_bad_in_row: int = 30
+    late_reanchor_s: float = 0.25
+    solve_backlog: int = 30
+    max_wait_s: float | None = 0.005
+    log_interval: float = 5.0
+
+
+class _RateLog:
+    """Logs the first occurrence of a kind of problem, then at most once per ``period`` seconds."""
+
+    def __init__(self, period: float = 5.0):
+        self.period = period
+        self._last: dict[str, float] = {}
+        self._suppressed: dict[str, int] = {}
+        self._lock = threading.Lock()
+
+    def warn(self, key: str, msg: str, *args) -> None:
+        now = time.monotonic()
+        with self._lock:
+            if now - self._last.get(key, -1e9) < self.period:
+                self._suppressed[key] = self._suppressed.get(key, 0) + 1
+                return
+            n = self._suppressed.pop(key, 0)
+            self._last[key] = now
+        log.warning(msg + (f" (and {n} more like it)" if n else ""), *args)
+
+
+def valid_image(img: Any) -> bool:
+    return isinstance(img, np.ndarray) and img.dtype == np.uint8 and img.ndim in (2, 3) and img.size > 0 \
+        and (img.ndim == 2 or img.shape[2] in (1, 3, 4))
+
+
+def valid_landmarks(frame: Any) -> bool:
+    """A LandmarkFrame whose rows (if any) are ``(33, ≥3)`` and finite."""
+    if not isinstance(frame, LandmarkFrame) or not np.isfinite(frame.t):
+        return False
+    for rows in (frame.world, frame.image):
+        if rows is None:
+            continue
+        a = np.asarray(rows)
+        if a.ndim != 2 or a.shape[0] != COUNT or a.shape[1] < 3 or not np.all(np.isfinite(a)):
+            return False
+    return True
+
+
+@dataclass
+class PipelineResult:
+    """How a run ended: ``reason`` is "end" (source finished), "stopped" or "error"."""
+
+    reason: str
+    error: str | None = None
+    recorder_errors: list[str] = field(default_factory=list)
+
+
+class Pipeline:
+    """Runs ``source`` through ``estimator`` (image sources only) and ``solver`` into ``outputs``
+    and ``recorders``. Use :meth:`run` (blocking, for the main thread) or :meth:`start` /
+    :meth:`stop` / :meth:`close`."""
+
+    def __init__(self, source, solver: SolverLike, outputs: Iterable[Output] = (), recorders: Iterable[Recorder] = (),
+                 estimator: Estimator | None = None, telemetry: Telemetry | None = None,
+                 config: PipelineConfig | None = None):
+        self.source = source
+        self.solver = solver
+        self.outputs = list(outputs)
+        self.recorders = list(recorders)
+        self.estimator = estimator
+        self.telemetry = telemetry or Telemetry()
+        self.config = config or PipelineConfig()
+        if source.kind == "images" and estimator is None:
+            raise ValueError("an image source needs an estimator")
+        if self.config.speed <= 0:
+            raise ValueError("speed must be > 0")
+        tel = self.telemetry
+        self.stop_event = threading.Event()
+        self._done = threading.Event()
+        self._frames: LatestSlot[Item] = LatestSlot(lambda: tel.count("dropped_inference"))
+        self._landmarks: LatestSlot[Item] = LatestSlot(lambda: tel.count("dropped_solve"), self.config.solve_backlog)
+        self._poses: LatestSlot[Item] = LatestSlot(lambda: tel.count("dropped_send"))
+        self._rec_q: queue.Queue = queue.Queue()
+        self._rate = _RateLog()
+        self._threads: list[threading.Thread] = []
+        self._rec_thread: threading.Thread | None = None
+        self._t0 = time.perf_counter()
+        self._source_down = threading.Event()
+        self._infer_started: float | None = None
+        self._infer_ema: float | None = None
+        self._last_input = self._t0
+        self.error: str | None = None
+        self.ended = False
+        self._closed = False
+        self._disabled_recorders: dict[int, str] = {}
+        fps = getattr(source, "fps", None)
+        self._step = 1.0 / fps if fps else 1.0 / 30.0
+        self._out_step = 1.0 / (self.config.out_fps or fps or 30.0)
+        tel.set_info(source=getattr(source, "name", "?"), source_kind=source.kind,
+                     source_state="starting", outputs=[o.name for o in self.outputs],
+                     recording=[str(r.path) for r in self.recorders])
+
+    # ---- lifecycle -------------------------------------------------------------------------------
+    def start(self) -> None:
+        self._t0 = time.perf_counter()
+        self._last_input = self._t0
+        first = self._frames if self.source.kind == "images" else self._landmarks
+        spec = [("capture", lambda: self._capture_loop(first)), ("solve", self._solve_loop), ("send", self._send_loop)]
+        if self.source.kind == "images":
+            spec.insert(1, ("inference", self._inference_loop))
+        for name, fn in spec:
+            th = threading.Thread(target=self._guard(name, fn), name=f"posebridge-{name}", daemon=True)
+            self._threads.append(th)
+        self._rec_thread = threading.Thread(target=self._guard("record", self._record_loop),
+                                            name="posebridge-record", daemon=True)
+        self._rec_thread.start()
+        for th in self._threads:
+            th.start()
+
+    def _guard(self, name: str, fn: Callable[[], None]) -> Callable[[], None]:
+        """A stage that dies from a bug must not leave the others hanging: record it and stop."""
+        def run() -> None:
+            try:
+                fn()
+            except Exception as exc:  # a bug, not a fault: report it once and end the run
+                log.exception("%s stage failed", name)
+                self.error = self.error or f"internal error in the {name} stage: {exc}"
+                self.stop_event.set()
+        return run
+
+    def stop(self) -> None:
+        """Ask every stage to stop (returns at once; :meth:`close` waits and finalizes)."""
+        self.stop_event.set()
+
+    def finished(self) -> bool:
+        """True once the send stage has ended (source finished or stop requested)."""
+        return self._done.is_set()
+
+    def close(self, timeout: float = 1.5) -> list[str]:
+        """Stop, join the stages, drain the recorder queue and finalize every recorder.
+
+        Returns one line per recorder that failed. Journals are already on disk frame by frame;
+        ``.vrma``/``.vrm`` recorders write their file here.
+        """
+        if self._closed:
+            return []
+        self._closed = True
+        self.stop_event.set()
+        deadline = time.monotonic() + timeout
+        for th in self._threads:
+            th.join(max(0.0, deadline - time.monotonic()))
+        self._rec_q.put(None)
+        if self._rec_thread is not None:
+            self._rec_thread.join(max(0.2, deadline - time.monotonic()))
+        errors = list(self._disabled_recorders.values())
+        for r in self.recorders:
+            try:
+                r.close()
+            except Exception as exc:
+                errors.append(f"{r.path}: could not finalize: {exc}")
+        try:
+            self.source.close()
+        except Exception:
+            pass
+        return errors
+
+    def run(self, duration: float | None = None) -> PipelineResult:
+        """Start, log telemetry every ``log_interval`` s, stop at the source's end, after
+        ``duration`` s or when :attr:`stop_event` is set (a signal handler sets it), then close."""
+        self.start()
+        start = time.monotonic()
+        interval = self.config.log_interval
+        next_log = start + interval if interval > 0 else float("inf")
+        while not self._done.is_set() and not self.stop_event.is_set():
+            now = time.monotonic()
+            if duration is not None and now - start >= duration:
+                break
+            if now >= next_log:
+                log.info("%s", self.telemetry.summary_line())
+                next_log = now + interval
+            wait = 0.1 if duration is None else max(0.0, min(0.1, start + duration - now))
+            self.stop_event.wait(wait)
+        errors = self.close()
+        reason = "error" if self.error else ("end" if self.ended else "stopped")
+        return PipelineResult(reason, self.error, errors)
+
+    # ---- stages ----------------------------------------------------------------------------------
+    def _wait_backoff(self, delay: float) -> bool:
+        """Sleep ``delay`` unless stopped; True when the pipeline should go on."""
+        return not self.stop_event.wait(delay)
+
+    def _set_state(self, state: str) -> None:
+        if state == "running":
+            self._source_down.clear()
+        else:
+            self._source_down.set()
+        self.telemetry.set_info(source_state=state)
+
+    def _capture_loop(self, out: LatestSlot[Item]) -> None:
+        src, cfg, tel = self.source, self.config, self.telemetry
+        stop = self.stop_event
+        opened = False
+        backoff = cfg.backoff_min
+        offset = 0.0          # shift of the source's t (loops)
+        rebase = False        # after a rewind: map the next frame to last_t + one step
+        last_t: float | None = None
+        anchor: tuple[float, float] | None = None   # (perf_counter, t) that pacing counts from
+        bad_run = 0
+        seq = 0
+        ever_opened = False
+        overshoot = 0.0       # learnt lateness of timed waits (seconds), for paced sources
+        prev_raw: float | None = None   # the previous frame's own t, and the file's frame spacing
+        raw_step: float | None = None
+        try:
+            while not stop.is_set():
+                if not opened:
+                    try:
+                        src.open()
+                    except Exception as exc:
+                        if not src.live:
+                            self.error = str(exc) or f"cannot open {src.name}"
+                            return
+                        self._set_state("reconnecting")
+                        tel.count("source_errors")
+                        self._rate.warn("open", "%s unavailable (%s); retrying in %.1f s", src.name, exc, backoff)
+                        if not self._wait_backoff(backoff):
+                            return
+                        backoff = min(backoff * 2, cfg.backoff_max)
+                        continue
+                    opened = True
+                    bad_run = 0
+                    if not rebase:
+                        anchor = None   # a rewind keeps the clock: t runs on across loops
+                    if ever_opened and src.live:
+                        tel.count("reconnects")
+                        log.warning("%s is back", src.name)
+                    if not ever_opened:
+                        report = getattr(src, "report", None)
+                        if report is not None and report.skipped:
+                            tel.count("skipped_lines", len(report.skipped))
+                    ever_opened = True
+                    self._set_state("running")
+                r0 = time.perf_counter()
+                try:
+                    item = src.read()
+                except Exception as exc:
+                    tel.count("source_errors")
+                    if src.live:
+                        self._rate.warn("read", "%s failed (%s); reconnecting", src.name, exc)
+                        self._close_source()
+                        opened = False
+                        self._set_state("reconnecting")
+                        if not self._wait_backoff(backoff):
+                            return
+                        backoff = min(backoff * 2, cfg.backoff_max)
+                        continue
+                    log.warning("%s: read error (%s); treating it as the end of the file", src.name, exc)
+                    item = None
+                r1 = time.perf_counter()
+                if item is None:
+                    if src.live:
+                        self._rate.warn("end", "%s stopped delivering frames; reconnecting", src.name)
+                        self._close_source()
+                        opened = False
+                        self._set_state("reconnecting")
+                        tel.count("source_errors")
+                        if not self._wait_backoff(backoff):
+                            return
+                        backoff = min(backoff * 2, cfg.backoff_max)
+                        continue
+                    if cfg.loop and last_t is not None:
+                        self._close_source()
+                        opened, rebase = False, True
+                        tel.count("loops")
+                        continue
+                    self.ended = True
+                    self._set_state("ended")
+                    return
+                try:
+                    raw_t, payload = item
+                    raw_t = float(raw_t)
+                except (TypeError, ValueError):
+                    raw_t, payload = float("nan"), None
+                ok = valid_image(payload) if src.kind == "images" else valid_landmarks(payload)
+                if not ok or not np.isfinite(raw_t):
+                    tel.count("bad_frames")
+                    bad_run += 1
+                    self._rate.warn("bad", "%s: bad frame skipped", src.name)
+                    if src.live and bad_run >= cfg.max_bad_in_row:
+                        log.warning("%s: %d bad frames in a row; reconnecting", src.name, bad_run)
+                        self._close_source()
+                        opened = False
+                        self._set_state("reconnecting")
+                    continue
+                bad_run = 0
+                backoff = cfg.backoff_min
+                if src.live:
+                    t = r1 - self._t0
+                else:
+                    if rebase:
+                        # One frame interval (as the file itself spaced its frames) after the last.
+                        step = raw_step or self._step
+                        offset = (last_t + step) - raw_t if last_t is not None else 0.0
+                        rebase = False
+                    elif prev_raw is not None and raw_t > prev_raw:
+                        raw_step = raw_t - prev_raw
+                    prev_raw = raw_t
+                    t = raw_t + offset
+                if last_t is not None and t < last_t:
+                    t = last_t  # a source whose clock stepped back: keep every stage monotonic
+                available = r1
+                if src.paced:
+                    now = time.perf_counter()
+                    if anchor is None:
+                        anchor = (now, t)
+                    due = anchor[0] + (t - anchor[1]) / cfg.speed
+                    if due > now:
+                        # Wake early by the timer's usual lateness, so frames leave on schedule.
+                        if stop.wait(max(0.0, due - now - overshoot)):
+                            return
+                        late = time.perf_counter() - due
+                        overshoot = min(0.002, max(0.0, overshoot + 0.1 * late))
+                    elif now - due > cfg.late_reanchor_s:
+                        # Decoding fell behind real time: restart the clock here rather than
+                        # bursting the backlog out (a live show wants now, not catch-up).
+                        tel.count("late_frames")
+                        anchor, due = (now, t), now
+                    available = due
+                tel.latency("capture", r1 - r0)
+                tel.event("captured")
+                if src.kind == "images" and self._would_wait_long(time.perf_counter()):
+                    # Inference is busy for a while yet: this frame would age in the slot. Drop it
+                    # now; the next one arrives about when inference is free (latency over rate).
+                    tel.count("dropped_inference")
+                    last_t = t
+                    continue
+                if src.kind == "landmarks":
+                    payload = LandmarkFrame(t, payload.world, payload.image)
+                last_t = t
+                out.put(Item(seq, t, payload, available))
+                seq += 1
+        finally:
+            out.close()
+
+    def _would_wait_long(self, now: float) -> bool:
+        """True when the inference stage is expected to stay busy longer than ``max_wait_s``."""
+        limit = self.config.max_wait_s
+        started, ema = self._infer_started, self._infer_ema
+        if limit is None or started is None or ema is None:
+            return False
+        return ema - (now - started) > limit
+
+    def _close_source(self) -> None:
+        try:
+            self.source.close()
+        except Exception:
+            pass
+
+    def _inference_loop(self) -> None:
+        tel, est = self.telemetry, self.estimator
+        assert est is not None
+        try:
+            while True:
+                try:
+                    item = self._frames.get(0.05)
+                except Closed:
+                    return
+                if item is None:
+                    if self.stop_event.is_set():
+                        return
+                    continue
+                t0 = time.perf_counter()
+                self._infer_started = t0
+                try:
+                    frame = est.process(item.payload, item.t)
+                except Exception as exc:
+                    tel.count("bad_frames")
+                    self._rate.warn("infer", "inference failed on a frame (%s); skipped", exc)
+                    continue
+                finally:
+                    self._infer_started = None
+                dt = time.perf_counter() - t0
+                # A running estimate of one inference, for the capture stage's drop decision.
+                self._infer_ema = dt if self._infer_ema is None else 0.8 * self._infer_ema + 0.2 * dt
+                tel.latency("inference", dt)
+                if not valid_landmarks(frame):
+                    tel.count("bad_frames")
+                    self._rate.warn("nan", "inference gave invalid landmarks (NaN or wrong shape); frame skipped")
+                    continue
+                tel.event("inferred")
+                self._landmarks.put(Item(item.seq, item.t, LandmarkFrame(item.t, frame.world, frame.image),
+                                         item.available))
+        finally:
+            self._landmarks.close()
+
+    def _solve_loop(self) -> None:
+        tel, cfg = self.telemetry, self.config
+        live = self.source.live
+        last_t = -float("inf")
+        next_synth = 0.0      # perf_counter time of the next untracked frame while the camera is away
+        seq = 0
+        try:
+            while True:
+                timeout = 0.05
+                if live:
+                    timeout = min(self._out_step, max(0.0005, next_synth - time.perf_counter()))
+                try:
+                    item = self._landmarks.get(timeout)
+                except Closed:
+                    return
+                now = time.perf_counter()
+                if item is None:
+                    if self.stop_event.is_set():
+                        return
+                    down = self._source_down.is_set() or now - self._last_input > cfg.stall_s
+                    if not (live and down):
+                        next_synth = now
+                        continue
+                    if now < next_synth:
+                        continue
+                    # The camera is away: keep the outputs alive with untracked frames on a steady
+                    # clock, so the solver holds the last pose and then eases to rest.
+                    next_synth = max(next_synth + self._out_step, now - self._out_step)
+                    frame = LandmarkFrame(max(now - self._t0, last_t), None)
+                    item = Item(-1, frame.t, frame, now, synthetic=True)
+                    tel.count("untracked_filled")
+                else:
+                    self._last_input = now
+                frame = item.payload
+                t0 = time.perf_counter()
+                try:
+                    pose = self.solver.solve(frame)
+                except Exception as exc:
+                    tel.count("solve_errors")
+                    self._rate.warn("solve", "solver failed on a frame (%s); skipped", exc)
+                    continue
+                tel.latency("solve", time.perf_counter() - t0)
+                if pose.t < last_t:
+                    pose.t = last_t
+                last_t = pose.t
+                tel.event("solved")
+                # Live outputs first: the recorder thread then competes for the GIL after the
+                # send stage has been woken, not before.
+                self._poses.put(Item(seq, pose.t, pose, item.available, item.synthetic))
+                if self.recorders:
+                    if not item.synthetic:
+                        self._rec_q.put(("landmarks", frame))
+                    self._rec_q.put(("pose", pose))
+                seq += 1
+        finally:
+            self._poses.close()
+            self._rec_q.put(None)
+
+    def _send_loop(self) -> None:
+        tel = self.telemetry
+        try:
+            while True:
+                try:
+                    item = self._poses.get(0.05)
+                except Closed:
+                    return
+                if item is None:
+                    if self.stop_event.is_set():
+                        return
+                    continue
+                t0 = time.perf_counter()
+                for out in self.outputs:
+                    try:
+                        out.send(item.payload)
+                    except Exception as exc:
+                        tel.count(f"{out.name}_errors")
+                        self._rate.warn(f"out-{out.name}", "%s output failed (%s); frame not sent there", out.name, exc)
+                t1 = time.perf_counter()
+                tel.latency("send", t1 - t0)
+                if not item.synthetic:
+                    tel.latency("capture_to_send", t1 - item.available)
+                tel.event("sent")
+        finally:
+            self._done.set()
+
+    def _record_loop(self) -> None:
+        recs = self.recorders
+        while True:
+            msg = self._rec_q.get()
+            if msg is None:
+                return
+            kind, obj = msg
+            for i, r in enumerate(recs):
+                if i in self._disabled_recorders:
+                    continue
+                try:
+                    if kind == "pose":
+                        r.write_pose(obj)
+                    elif r.wants_landmarks:
+                        r.write_landmarks(obj)
+                except Exception as exc:
+                    # A full disk or a vanished folder: stop this recording, keep the show going.
+                    self._disabled_recorders[i] = f"{r.path}: recording stopped: {exc}"
+                    log.error("%s: recording stopped: %s", r.path, exc)
+                    self.telemetry.count("record_errors")

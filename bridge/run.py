@@ -1,0 +1,320 @@
+"""``posebridge run``: the live bridge (CONTRACT.md "Command line").
+
+Builds a source (camera, video, images or a landmark replay), the solver, the outputs (VMC
+performer, WebSocket stream + viewer) and the recorders from flags and ``--config``, prints what it
+does and where to look, and runs :class:`bridge.pipeline.Pipeline` until the source ends,
+``--duration`` passes or SIGINT/SIGTERM arrives — then finalizes every recording and exits 0.
+
+With no ``--source``: camera 0 if it opens (and pose inference is installed), else the bundled
+sample recording (``recordings/sample.landmarks.jsonl``), looping.
+"""
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import signal
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+
+from bridge import config as cfgmod
+from bridge import sources as src
+from bridge.avatars import DEFAULT_AVATAR, avatar_file, resolve
+from bridge.errors import UserError
+from bridge.pipeline import FnOutput, Pipeline, PipelineConfig
+from bridge.recorders import make_recorders
+from bridge.telemetry import Telemetry
+from core.frames import vrm1_to_mediapipe
+from core.landmarks import COUNT, LandmarkFrame
+from core.solver import Solver, SolverConfig
+from protocols import FormatError
+from protocols.pose_file import PoseHeader
+
+log = logging.getLogger("posebridge.run")
+
+
+def add_run_arguments(parser: argparse.ArgumentParser) -> None:
+    """Every flag defaults to None so that ``--config`` values apply unless a flag is given."""
+    a = parser.add_argument
+    a("--source", metavar="SRC", help="camera:N, a video, an image, a folder of images, a *.landmarks.jsonl or a "
+                                       "JSON landmark array (default: camera 0, else the bundled sample, looping)")
+    a("--vmc", metavar="HOST:PORT", action="append", help="VMC/OSC target, repeatable (default 127.0.0.1:39539)")
+    a("--no-vmc", action="store_true", default=None, help="no VMC output")
+    a("--vmc-profile", metavar="NAME", help="VMC receiver profile (bridge.vmc_sender; default \"default\")")
+    a("--ws", metavar="HOST:PORT", help="WebSocket stream and viewer address (default 127.0.0.1:8765)")
+    a("--no-ws", action="store_true", default=None, help="no WebSocket stream or viewer")
+    a("--record", metavar="PATH", action="append",
+      help="record to .landmarks.jsonl, .pose.jsonl, .vrma or .vrm (repeatable)")
+    a("--avatar", metavar="FILE.vrm", help="the avatar to solve for and show (default: the bundled mannequin)")
+    a("--mirror", action="store_true", default=None, help="the avatar mirrors the person")
+    a("--no-smoothing", action="store_true", default=None, help="turn every temporal filter off")
+    a("--loop", action="store_true", default=None, help="restart a video or landmark file at its end")
+    a("--speed", type=float, metavar="X", help="replay speed of files (default 1.0)")
+    a("--fps", type=float, help="camera/image rate, or the timing of a JSON landmark array")
+    a("--config", metavar="FILE.toml", help="settings file mirroring these flags (flags override it)")
+    a("--duration", type=float, metavar="S", help="stop after S seconds")
+    a("--allow-remote", action="store_true", default=None,
+      help="allow a non-loopback --ws address (needs --token)")
+    a("--token", help="token WebSocket clients must give as ?token=…")
+    a("--provider", help="onnxruntime execution provider for inference")
+    a("--threads", type=int, help="inference threads")
+    a("--mode", help="inference model variant")
+    a("--log-interval", type=float, metavar="S", help="seconds between telemetry log lines (default 5, 0 = off)")
+
+
+def parse_endpoint(text: str, what: str, allow_zero: bool = False) -> tuple[str, int]:
+    """``HOST:PORT`` or ``[IPv6]:PORT`` → (host, port); UserError otherwise. Port 0 (any free
+    port) only where ``allow_zero``: a server can pick one, a VMC target cannot."""
+    host, sep, port = text.rpartition(":")
+    if host.startswith("[") and host.endswith("]"):
+        host = host[1:-1]
+    if not sep or not host or not port.isdigit() or not (0 if allow_zero else 1) <= int(port) < 65536:
+        raise UserError(f"{what} {text!r}: expected HOST:PORT, e.g. 127.0.0.1:39539")
+    return host, int(port)
+
+
+def _setup_logging() -> None:
+    logger = logging.getLogger("posebridge")
+    if not logger.handlers:
+        h = logging.StreamHandler(sys.stderr)
+        h.setFormatter(logging.Formatter("posebridge: %(message)s"))
+        logger.addHandler(h)
+    logger.setLevel(logging.INFO)
+
+
+def _estimator(s: cfgmod.RunSettings, what: str):
+    try:
+        return src.load_estimator(s.mode, s.threads, s.provider, smooth=not s.no_smoothing)
+    except src.SourceUnavailable as exc:
+        raise UserError(f"cannot run {what}: {exc}") from None
+
+
+def choose_source(s: cfgmod.RunSettings):
+    """(source, estimator or None, loop, one-line description). Raises UserError/FormatError."""
+    spec = s.source
+    if spec is None:
+        ok, why = src.probe_camera(0, s.fps)
+        if ok:
+            try:
+                est = src.load_estimator(s.mode, s.threads, s.provider, smooth=not s.no_smoothing)
+                return src.ImageSource("camera:0", s.fps), est, s.loop, "camera 0 (live)"
+            except src.SourceUnavailable as exc:
+                why = str(exc)
+        replay = src.LandmarkReplay(src.SAMPLE_RECORDING)
+        if not src.SAMPLE_RECORDING.exists():
+            raise UserError(f"no camera ({why}) and the bundled sample {src.SAMPLE_RECORDING} is missing: give --source")
+        replay.load()
+        return replay, None, True, (f"the bundled sample {src.SAMPLE_RECORDING.name} "
+                                    f"({replay.duration:.1f} s at {replay.fps:g} fps, looping): no camera ({why})")
+    if src.is_camera(spec):
+        if not spec[len("camera:"):].isdigit():
+            raise UserError(f"--source {spec!r}: expected camera:N, e.g. camera:0")
+        return src.ImageSource(spec, s.fps), _estimator(s, spec), s.loop, f"{spec} (live; retries if it goes away)"
+    if src.is_landmark_file(spec):
+        replay = src.LandmarkReplay(spec, s.fps)
+        replay.load()
+        return replay, None, s.loop, (f"{spec} (landmark replay, {len(replay.frames)} frames at {replay.fps:g} fps"
+                                      f"{', looping' if s.loop else ''}{f', speed {s.speed:g}' if s.speed != 1 else ''})")
+    if not Path(spec).exists():
+        raise UserError(f"--source {spec}: no such file or folder")
+    image = src.ImageSource(spec, s.fps)
+    est = _estimator(s, spec)
+    try:
+        image.open()
+        if image.read() is None:
+            raise UserError(f"--source {spec}: no frames")
+    except (UserError, FormatError):
+        raise
+    except Exception as exc:
+        raise UserError(f"--source {spec}: cannot read: {exc}") from None
+    finally:
+        image.close()
+    return image, est, s.loop, f"{spec} ({'looping, ' if s.loop else ''}real-time pace, speed {s.speed:g})"
+
+
+def _open_vmc(targets: list[tuple[str, int]], skeleton, profile: str | None):
+    try:
+        from bridge.vmc_sender import VmcSender
+    except ImportError as exc:
+        raise UserError(f"VMC output is not available in this install ({exc}); use --no-vmc") from None
+    try:
+        return VmcSender(targets, skeleton) if profile is None else VmcSender(targets, skeleton, profile=profile)
+    except (OSError, ValueError) as exc:
+        raise UserError(f"cannot open the VMC output: {exc}") from None
+
+
+def _open_ws(s: cfgmod.RunSettings, host: str, port: int, hello: dict, status):
+    try:
+        from bridge.ws_server import WsServer
+    except ImportError as exc:
+        raise UserError(f"the WebSocket stream is not available in this install ({exc}); use --no-ws") from None
+    viewer = avatar_file(s.avatar)
+    try:
+        server = WsServer(host, port, viewer, hello, status, allow_remote=s.allow_remote, token=s.token)
+        server.start()
+    except OSError as exc:
+        raise UserError(f"cannot listen on {host}:{port}: {exc.strerror or exc}") from None
+    except (UserError, FormatError):
+        raise
+    except Exception as exc:  # the server's own refusal (non-loopback without --allow-remote/--token)
+        raise UserError(f"WebSocket server on {host}:{port}: {exc}") from None
+    return server
+
+
+def _load_bake_avatar(s: cfgmod.RunSettings, avatar):
+    """The Avatar a ``.vrm`` recording is baked into: --avatar, else the bundled mannequin."""
+    if avatar is not None or not any(str(p).lower().endswith(".vrm") for p in s.record):
+        return avatar
+    if DEFAULT_AVATAR.exists():
+        from protocols.vrm import load_avatar
+        return load_avatar(DEFAULT_AVATAR)
+    return None
+
+
+def run_main(args: argparse.Namespace) -> int:
+    _setup_logging()
+    # OpenCV's own backend chatter (a missing camera, each retry) would drown our one-line logs.
+    os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
+    s = cfgmod.resolve(args)
+    if not s.speed > 0:
+        raise UserError(f"--speed must be > 0, not {s.speed:g}")
+    if s.fps is not None and not s.fps > 0:
+        raise UserError(f"--fps must be > 0, not {s.fps:g}")
+    if s.duration is not None and not s.duration > 0:
+        raise UserError(f"--duration must be > 0, not {s.duration:g}")
+    vmc_targets = [parse_endpoint(v, "--vmc") for v in s.vmc]   # checked even when --no-vmc
+    if s.no_vmc:
+        vmc_targets = []
+    ws_host, ws_port = parse_endpoint(s.ws, "--ws", allow_zero=True)
+
+    skeleton, avatar = resolve(s.avatar)
+    label = "default" if s.avatar is None else Path(s.avatar).name
+    source, estimator, loop, described = choose_source(s)
+    bake_avatar = _load_bake_avatar(s, avatar)
+    recorders = make_recorders(s.record, skeleton=skeleton, avatar=bake_avatar, avatar_label=label,
+                               mirror=s.mirror, source=Path(source.name).name, fps=source.fps)
+    telemetry = Telemetry()
+    solver_config = SolverConfig(mirror=s.mirror, smoothing=not s.no_smoothing)
+    warm_up(skeleton, solver_config)
+    solver = Solver(skeleton, solver_config)
+    outputs, closers = [], []
+    try:
+        if vmc_targets:
+            vmc = _open_vmc(vmc_targets, skeleton, s.vmc_profile)
+            outputs.append(FnOutput("vmc", vmc.send))
+            closers.append(vmc.close)
+        ws = None
+        vmc_status = (lambda: {"vmc": vmc.status()}) if vmc_targets else (lambda: {})
+        if not s.no_ws:
+            hello = PoseHeader(mirror=s.mirror, avatar=label).to_json()
+            hello["source"] = source.name
+            # The viewer applies hips motion relative to the solver's rest hips (another avatar
+            # height must not float or sink).
+            hello["hips_rest"] = skeleton.rest[skeleton.index["hips"]].tolist()
+            ws = _open_ws(s, ws_host, ws_port, hello,
+                          lambda: {**telemetry.snapshot(), **vmc_status()})
+            outputs.append(FnOutput("ws", ws.publish))
+            closers.append(ws.stop)
+        pipe = Pipeline(source, solver, outputs, recorders, estimator, telemetry,
+                        PipelineConfig(speed=s.speed, loop=loop, out_fps=s.fps, log_interval=s.log_interval))
+        _banner(described, vmc_targets, ws, s)
+        restore = _install_signals(pipe)
+        try:
+            result = pipe.run(s.duration)
+        finally:
+            restore()
+    except BaseException:
+        for r in recorders:
+            try:
+                r.close()
+            except Exception:
+                pass
+        raise
+    finally:
+        _close_outputs(closers, CLOSE_DEADLINE_S)
+    c = telemetry.snapshot()["counters"]
+    print(f"posebridge: stopped ({result.reason}): {c.get('sent', 0)} frames sent"
+          + "".join(f", {k.replace('_', ' ')} {v}" for k, v in sorted(c.items())
+                    if k in ("bad_frames", "skipped_lines", "reconnects", "dropped_send", "dropped_solve",
+                             "dropped_inference") and v), flush=True)
+    for r in recorders:
+        if r.path.exists():
+            print(f"posebridge: recorded {r.path}", flush=True)
+    for line in result.recorder_errors:
+        print(f"posebridge: error: {line}", file=sys.stderr)
+    if result.error:
+        print(f"posebridge: error: {result.error}", file=sys.stderr)
+        return 1
+    return 1 if result.recorder_errors else 0
+
+
+def warm_up(skeleton, solver_config: SolverConfig) -> None:
+    """Run a throw-away solver on the rest pose, so the first live frame does not pay for
+    first-call costs (tens of ms) and get dropped behind the next one."""
+    rows = np.ones((COUNT, 5))
+    rows[:, :3] = vrm1_to_mediapipe(skeleton.markers - skeleton.rest[skeleton.index["hips"]])
+    scratch = Solver(skeleton, solver_config)
+    for i in range(3):
+        scratch.solve(LandmarkFrame(i / 30.0, rows.copy(), None))
+
+
+#: Outputs get this long to close after the recordings are final; the stop must stay within 2 s.
+CLOSE_DEADLINE_S = 0.7
+
+
+def _close_outputs(closers, deadline_s: float) -> None:
+    """Close the outputs in a helper thread and wait at most ``deadline_s``: a WebSocket client
+    that never answers the closing handshake must not hold the process (their threads are
+    daemons; the recordings are already final by now)."""
+    def close_all():
+        for close in reversed(closers):
+            try:
+                close()
+            except Exception as exc:
+                log.warning("closing an output: %s", exc)
+
+    th = threading.Thread(target=close_all, name="posebridge-close", daemon=True)
+    th.start()
+    th.join(deadline_s)
+    if th.is_alive():
+        log.warning("an output did not close within %.1f s (a client not answering?); exiting anyway", deadline_s)
+
+
+def _banner(described: str, vmc_targets, ws, s: cfgmod.RunSettings) -> None:
+    lines = ["posebridge run", f"  source   {described}"]
+    if vmc_targets:
+        lines.append("  VMC      → " + ", ".join(f"{h}:{p}" for h, p in vmc_targets)
+                     + "  (OSC/UDP; point VSeeFace, Warudo, VNyan… at this port)")
+    else:
+        lines.append("  VMC      off")
+    if ws is not None:
+        base = str(getattr(ws, "url", "") or f"http://{s.ws}/").rstrip("/")
+        base = base.replace("ws://", "http://").removesuffix("/ws")
+        lines.append(f"  viewer   {base}/   stream {base.replace('http://', 'ws://')}/ws   status {base}/status")
+    else:
+        lines.append("  viewer   off")
+    for p in s.record:
+        lines.append(f"  record   {p}")
+    lines.append(f"  stop     Ctrl+C{f' (or after {s.duration:g} s)' if s.duration else ''}")
+    print("\n".join(lines), flush=True)
+
+
+def _install_signals(pipe: Pipeline):
+    """SIGINT/SIGTERM → a clean stop. Returns a function restoring the previous handlers."""
+    if threading.current_thread() is not threading.main_thread():
+        return lambda: None
+    old = {}
+
+    def handler(signum, frame):
+        pipe.stop()
+
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        old[sig] = signal.signal(sig, handler)
+
+    def restore():
+        for sig, h in old.items():
+            signal.signal(sig, h)
+    return restore

@@ -1,0 +1,196 @@
+"""Frame sources for the live pipeline: landmark replays, and cameras/videos/images via inference.
+
+A source hands out ``(t, payload)`` items one at a time: ``t`` in seconds of the source's own
+clock, ``payload`` a :class:`~core.landmarks.LandmarkFrame` (``kind == "landmarks"``, MediaPipe
+world/image frames) or a BGR ``uint8`` image (``kind == "images"``). Sources do no pacing, looping
+or retrying — the pipeline's capture stage does (``bridge.pipeline``), the same way for every
+source, so a test can inject any object with this interface:
+
+- ``open()``: acquire the device/file; raises :class:`SourceUnavailable` (or any exception) if it
+  cannot. Called again after a failure or, with ``--loop``, at the end of a file.
+- ``read()``: the next item, ``None`` at the end of the stream; may raise (a camera unplugged).
+- ``close()``.
+- ``live``: True for cameras — failures and end of stream mean *retry with back-off*, and ``t``
+  is replaced by the pipeline's wall clock. False for files — the end means stop (or loop).
+- ``paced``: True when the pipeline must release items at ``t / speed`` (files); False when the
+  device paces itself (cameras).
+"""
+from __future__ import annotations
+
+import importlib
+import logging
+import os
+from pathlib import Path
+from typing import Any, Iterator, Protocol
+
+from core.landmarks import LandmarkFrame
+from protocols import FormatError
+from protocols.landmarks_file import ReadReport, load_landmarks
+
+log = logging.getLogger("posebridge.sources")
+
+#: The bundled sample replayed when no camera opens (see recordings/NOTICE).
+SAMPLE_RECORDING = Path(__file__).resolve().parents[1] / "recordings" / "sample.landmarks.jsonl"
+
+LANDMARK_SUFFIXES = (".jsonl", ".json")
+
+
+class SourceUnavailable(Exception):
+    """The source cannot be opened (yet): no such camera, no inference backend, …"""
+
+
+class Source(Protocol):
+    name: str
+    kind: str
+    live: bool
+    paced: bool
+    fps: float | None
+
+    def open(self) -> None: ...
+    def read(self) -> tuple[float, Any] | None: ...
+    def close(self) -> None: ...
+
+
+def is_camera(spec: str) -> bool:
+    return spec.startswith("camera:")
+
+
+def is_landmark_file(spec: str) -> bool:
+    return spec.lower().endswith(LANDMARK_SUFFIXES)
+
+
+class LandmarkReplay:
+    """A landmark file (``*.landmarks.jsonl`` or a MediaPipe-style JSON array) replayed frame by frame.
+
+    The file is read once, on the first ``open()`` (bad lines are logged and counted in
+    ``report``); later ``open()`` calls rewind for ``--loop``. ``fps`` is the file's header rate,
+    or the ``fps`` given (required for JSON arrays, which carry no timing).
+    """
+
+    kind = "landmarks"
+    live = False
+    paced = True
+
+    def __init__(self, path: str | os.PathLike, fps: float | None = None):
+        self.path = Path(path)
+        self.name = str(path)
+        self._fps_arg = fps
+        self.fps: float | None = fps
+        self.report = ReadReport()
+        self.frames: list[LandmarkFrame] | None = None
+        self._pos = 0
+
+    def load(self) -> list[LandmarkFrame]:
+        """Read the file now; raises FormatError (one line) for unreadable input."""
+        if self.frames is None:
+            header, frames = load_landmarks(self.path, self._fps_arg, self.report)
+            for line in self.report.lines(self.path):
+                log.warning("%s", line)
+            if not frames:
+                raise FormatError(f"{self.path}: no frames to replay")
+            self.frames = frames
+            self.fps = header.fps or self._fps_arg
+        return self.frames
+
+    @property
+    def duration(self) -> float:
+        """Seconds from the first frame to one frame interval past the last (a loop's period)."""
+        f = self.load()
+        step = 1.0 / self.fps if self.fps else (f[-1].t - f[0].t) / max(len(f) - 1, 1)
+        return f[-1].t - f[0].t + step
+
+    def open(self) -> None:
+        self.load()
+        self._pos = 0
+
+    def read(self) -> tuple[float, LandmarkFrame] | None:
+        assert self.frames is not None, "open() first"
+        if self._pos >= len(self.frames):
+            return None
+        f = self.frames[self._pos]
+        self._pos += 1
+        return f.t, f
+
+    def close(self) -> None:
+        pass
+
+
+class ImageSource:
+    """A camera (``camera:N``), video file, image file or image folder, decoded by the inference
+    package's ``bridge.inference.sources.open_frame_source(spec, fps)`` into ``(t, image_bgr)``."""
+
+    kind = "images"
+
+    def __init__(self, spec: str, fps: float | None = None):
+        self.name = spec
+        self.fps = fps
+        self.live = is_camera(spec)
+        self.paced = not self.live
+        self._it: Iterator | None = None
+
+    def open(self) -> None:
+        self.close()
+        try:
+            mod = importlib.import_module("bridge.inference.sources")
+            opener = mod.open_frame_source
+        except (ImportError, AttributeError) as exc:
+            raise SourceUnavailable(f"cannot read {self.name}: video/camera input is not available in this "
+                                    f"install (bridge.inference.sources: {exc})") from None
+        self._it = iter(opener(self.name, self.fps))
+
+    def read(self) -> tuple[float, Any] | None:
+        if self._it is None:
+            raise SourceUnavailable(f"{self.name} is not open")
+        item = next(self._it, None)
+        if item is None:
+            return None
+        t, image = item
+        return float(t), image
+
+    def close(self) -> None:
+        it, self._it = self._it, None
+        close = getattr(it, "close", None)
+        if close is not None:
+            try:
+                close()
+            except Exception:  # a device that fails while closing is already gone
+                pass
+
+
+def load_estimator(mode: str | None, threads: int | None, provider: str | None, smooth: bool):
+    """``bridge.inference.PoseEstimator`` built with the given options (those left None use its
+    defaults). Raises SourceUnavailable with the reason when inference cannot run here."""
+    cls = None
+    why = ""
+    # The package may or may not re-export it; graph.py is where it lives.
+    for name in ("bridge.inference", "bridge.inference.graph"):
+        try:
+            cls = getattr(importlib.import_module(name), "PoseEstimator", None)
+        except ImportError as exc:
+            why = str(exc)
+        if cls is not None:
+            break
+    if cls is None:
+        raise SourceUnavailable(f"pose inference is not available in this install ({why or 'no PoseEstimator'})")
+    kw = {k: v for k, v in (("mode", mode), ("threads", threads), ("provider", provider)) if v is not None}
+    try:
+        return cls(smooth=smooth, **kw)
+    except Exception as exc:  # missing models, a bad provider name, onnxruntime failing to load
+        raise SourceUnavailable(f"pose inference cannot start: {exc}") from None
+
+
+def probe_camera(index: int = 0, fps: float | None = None) -> tuple[bool, str]:
+    """Whether ``camera:index`` opens and delivers a frame; (ok, reason when not)."""
+    # OpenCV prints backend warnings for a missing camera: the answer "no" is enough here.
+    os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
+    src = ImageSource(f"camera:{index}", fps)
+    try:
+        src.open()
+        item = src.read()
+        if item is None:
+            return False, f"camera {index} gave no frame"
+        return True, ""
+    except Exception as exc:  # any backend failure means "no camera" for the default choice
+        return False, str(exc) or type(exc).__name__
+    finally:
+        src.close()
