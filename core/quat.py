@@ -51,14 +51,39 @@ def _bilinear(a: np.ndarray, b: np.ndarray, table: np.ndarray, n: int) -> np.nda
     return o.reshape(o.shape[:-2] + (n * n,)) @ table
 
 
+#: Above this many elements the per-component form is cheaper than the outer product.
+_LARGE = 4096
+
+
 def mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Hamilton product ``a ⊗ b``."""
-    return _bilinear(a, b, _MUL, 4)
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    if a.size < _LARGE and b.size < _LARGE:
+        return _bilinear(a, b, _MUL, 4)
+    ax, ay, az, aw = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    bx, by, bz, bw = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
+    out = np.empty(np.broadcast(ax, bx).shape + (4,))
+    out[..., 0] = aw * bx + ax * bw + ay * bz - az * by
+    out[..., 1] = aw * by - ax * bz + ay * bw + az * bx
+    out[..., 2] = aw * bz + ax * by - ay * bx + az * bw
+    out[..., 3] = aw * bw - ax * bx - ay * by - az * bz
+    return out
 
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Cross product over the last axis."""
-    return _bilinear(a, b, _CROSS, 3)
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    if a.size < _LARGE and b.size < _LARGE:
+        return _bilinear(a, b, _CROSS, 3)
+    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
+    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
+    out = np.empty(np.broadcast(ax, bx).shape + (3,))
+    out[..., 0] = ay * bz - az * by
+    out[..., 1] = az * bx - ax * bz
+    out[..., 2] = ax * by - ay * bx
+    return out
 
 
 def conj(q: np.ndarray) -> np.ndarray:
