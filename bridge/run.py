@@ -61,7 +61,7 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     a("--token", help="token WebSocket clients must give as ?token=…")
     a("--provider", help="onnxruntime execution provider for inference")
     a("--threads", type=int, help="inference threads")
-    a("--mode", help="inference model variant")
+    a("--mode", choices=("video", "image"), help="inference mode: video (tracked, default) or image (every frame on its own)")
     a("--log-interval", type=float, metavar="S", help="seconds between telemetry log lines (default 5, 0 = off)")
 
 

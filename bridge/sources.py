@@ -160,21 +160,13 @@ class ImageSource:
 def load_estimator(mode: str | None, threads: int | None, provider: str | None, smooth: bool):
     """``bridge.inference.PoseEstimator`` built with the given options (those left None use its
     defaults). Raises SourceUnavailable with the reason when inference cannot run here."""
-    cls = None
-    why = ""
-    # The package may or may not re-export it; graph.py is where it lives.
-    for name in ("bridge.inference", "bridge.inference.graph"):
-        try:
-            cls = getattr(importlib.import_module(name), "PoseEstimator", None)
-        except ImportError as exc:
-            why = str(exc)
-        if cls is not None:
-            break
-    if cls is None:
-        raise SourceUnavailable(f"pose inference is not available in this install ({why or 'no PoseEstimator'})")
+    try:
+        from bridge.inference import PoseEstimator
+    except ImportError as exc:
+        raise SourceUnavailable(f"pose inference is not available in this install ({exc})") from None
     kw = {k: v for k, v in (("mode", mode), ("threads", threads), ("provider", provider)) if v is not None}
     try:
-        return cls(smooth=smooth, **kw)
+        return PoseEstimator(smooth=smooth, **kw)
     except Exception as exc:  # missing models, a bad provider name, onnxruntime failing to load
         raise SourceUnavailable(f"pose inference cannot start: {exc}") from None
 
