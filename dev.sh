@@ -11,7 +11,13 @@ setup_python() {
     "$PYTHON" -m venv .venv
     .venv/bin/python -m pip install -q --upgrade pip
   fi
-  .venv/bin/python -m pip install -q -e '.[test]'
+  # Reinstall only when pyproject.toml changed (the install is editable: code changes need none).
+  local stamp=.venv/.posebridge-installed want
+  want=$(cksum pyproject.toml)
+  if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+    .venv/bin/python -m pip install -q -e '.[test]' 2> >(grep -v -e 'BuildBackendWarning' -e '^ ' -e '^!!' -e '^\*' >&2 || true)
+    echo "$want" > "$stamp"
+  fi
 }
 
 setup_node() {
