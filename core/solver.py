@@ -410,6 +410,11 @@ class Solver:
         rows = np.empty((n, L.COUNT, 5))
         for i, f in enumerate(frames):
             rows[i] = f.world if f.world is not None else 0.0
+        # A frame with NaN/inf landmarks is treated as "no person", never a NaN pose.
+        finite = np.isfinite(rows).all(axis=(1, 2))
+        if not finite.all():
+            tracked &= finite
+            rows[~finite] = 0.0
         pts = mediapipe_to_vrm1(rows, self.config.mirror)
         vis = rows[:, :, 3]
         if self.config.mirror:

@@ -237,3 +237,15 @@ def test_from_two_vectors_opposite_is_a_half_turn():
     assert np.allclose(np.degrees(quat.angle(q)), 180.0)
     assert np.allclose(quat.rotate(q, a / np.linalg.norm(a, axis=-1, keepdims=True)),
                        -a / np.linalg.norm(a, axis=-1, keepdims=True), atol=1e-12)
+
+
+def test_non_finite_landmarks_never_make_a_nan_pose():
+    skel = default_skeleton()
+    row = with_visibility(pose_landmarks(skel, quat.identity((1, len(skel.names)))))[0]
+    bad = row.copy()
+    bad[L.LEFT_ELBOW, 0] = np.nan
+    s = Solver(skel, SolverConfig())
+    good = s.solve(LandmarkFrame(0.0, row))
+    out = s.solve(LandmarkFrame(0.033, bad))
+    assert not out.tracked and np.all(np.isfinite(out.rotations)) and np.all(np.isfinite(out.hips_position))
+    assert np.degrees(quat.angle_between(good.rotations, out.rotations)).max() < 1e-6   # held
