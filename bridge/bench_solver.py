@@ -46,7 +46,8 @@ def main(argv: list[str]) -> int:
             s.solve_arrays(t, pts, vis, tracked)
             runs.append(time.perf_counter() - t0)
         batch_us = float(np.median(runs)) / len(t) * 1e6
+        verdict = lambda v, target: "ok" if v <= target else "OVER"  # noqa: E731
         print(f"smoothing {'on ' if smoothing else 'off'}: live path median {live_us:8.1f} µs/frame "
-              f"(target ≤ 50) | batch path {batch_us:6.2f} µs/frame over {len(t)} frames (target ≤ 4) "
-              f"| batch is {live_us / batch_us:5.1f}× the live path's throughput")
+              f"(target ≤ 50: {verdict(live_us, 50)}) | batch path {batch_us:6.2f} µs/frame over {len(t)} frames "
+              f"(target ≤ 4: {verdict(batch_us, 4)}) | batch is {live_us / batch_us:5.1f}× the live path's throughput")
     return 0

@@ -28,7 +28,8 @@ MAX_WARNINGS = 20
 def add_convert_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("input", help="landmark file, JSON landmark array, pose file, video, image or image folder")
     p.add_argument("-o", "--output", required=True, help="output file: " + ", ".join(OUTPUTS))
-    p.add_argument("--avatar", help="VRM 0.x/1.0 avatar whose skeleton to solve for (required for .vrm output)")
+    p.add_argument("--avatar", help="VRM 0.x/1.0 avatar whose skeleton to solve for (and, for .vrm output, the model"
+                                    " the motion is baked into; default: the bundled mannequin)")
     p.add_argument("--mirror", action="store_true", help="make the avatar the person's mirror image")
     p.add_argument("--no-smoothing", action="store_true", help="turn every temporal filter off")
     p.add_argument("--no-grounding", action="store_true", help="keep the hips at rest height instead of on the feet")
@@ -91,6 +92,10 @@ def write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: Po
         raise UserError(f"{path}: unknown output type; use one of {', '.join(OUTPUTS)}")
 
 
+def _frames(n: int) -> str:
+    return f"{n} frame" + ("" if n == 1 else "s")
+
+
 def avatar_label(avatar: str | None) -> str:
     return Path(avatar).name if avatar else "default"
 
@@ -117,7 +122,7 @@ def convert_main(args: argparse.Namespace) -> int:
         if not poses:
             raise UserError(f"{inp}: no usable frames")
         write_poses(args.output, poses, skel, avatar, header, args.fps, args.tolerance)
-        print(f"posebridge: wrote {args.output} ({len(poses)} frames)", file=sys.stderr)
+        print(f"posebridge: wrote {args.output} ({_frames(len(poses))})", file=sys.stderr)
         return 0
 
     if _suffix(inp, LANDMARK_INPUTS):
@@ -141,5 +146,5 @@ def convert_main(args: argparse.Namespace) -> int:
         header = PoseHeader(mirror=args.mirror, avatar=avatar_label(args.avatar),
                             extra={"source": lheader.source} if lheader.source else {})
         write_poses(args.output, poses, skel, avatar, header, args.fps, args.tolerance)
-    print(f"posebridge: wrote {args.output} ({len(frames)} frames)", file=sys.stderr)
+    print(f"posebridge: wrote {args.output} ({_frames(len(frames))})", file=sys.stderr)
     return 0

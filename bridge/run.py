@@ -236,7 +236,9 @@ def run_main(args: argparse.Namespace) -> int:
     finally:
         _close_outputs(closers, CLOSE_DEADLINE_S)
     c = telemetry.snapshot()["counters"]
-    print(f"posebridge: stopped ({result.reason}): {c.get('sent', 0)} frames sent"
+    why = {"end": "the source ended", "stopped": "stopped", "error": "error"}.get(result.reason, result.reason)
+    # dropped_*: frames a busy later stage skipped (latest frame wins), not lost recordings.
+    print(f"posebridge: {why}: {c.get('sent', 0)} frames sent"
           + "".join(f", {k.replace('_', ' ')} {v}" for k, v in sorted(c.items())
                     if k in ("bad_frames", "skipped_lines", "reconnects", "dropped_send", "dropped_solve",
                              "dropped_inference") and v), flush=True)
