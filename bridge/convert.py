@@ -59,7 +59,11 @@ def _infer(args, skeleton_needed: bool) -> tuple[LandmarkHeader, list[LandmarkFr
         from bridge.inference.sources import open_frame_source
     except ImportError as exc:  # pragma: no cover - only without the inference package
         raise UserError(f"pose inference is not available: {exc}") from None
-    est = PoseEstimator(mode=args.mode, threads=args.threads, provider=args.provider, smooth=not args.no_smoothing)
+    from bridge.inference.models import ModelsUnavailable
+    try:
+        est = PoseEstimator(mode=args.mode, threads=args.threads, provider=args.provider, smooth=not args.no_smoothing)
+    except (ModelsUnavailable, ValueError) as exc:
+        raise UserError(str(exc)) from None
     try:
         frames = [est.process(img, t) for t, img in open_frame_source(args.input, args.fps)]
     finally:
@@ -72,6 +76,14 @@ def _infer(args, skeleton_needed: bool) -> tuple[LandmarkHeader, list[LandmarkFr
 def write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: PoseHeader,
                 fps: float | None = None, tolerance: float | None = None) -> None:
     """Write solved poses to any pose-level output by its suffix."""
+    try:
+        _write_poses(path, poses, skel, avatar, header, fps, tolerance)
+    except OSError as exc:
+        raise UserError(f"cannot write {path}: {exc.strerror or exc}") from None
+
+
+def _write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: PoseHeader,
+                 fps: float | None, tolerance: float | None) -> None:
     kind = _suffix(path, OUTPUTS)
     if kind == ".pose.jsonl":
         with PoseJournal(path, header) as j:
@@ -131,15 +143,19 @@ def convert_main(args: argparse.Namespace) -> int:
     else:
         if out_kind == ".landmarks.jsonl":
             from bridge.inference.cli import convert_to_landmarks
-            return convert_to_landmarks(inp, args.output, mode=args.mode, fps=args.fps)
+            return convert_to_landmarks(inp, args.output, mode=args.mode, fps=args.fps, threads=args.threads,
+                                        provider=args.provider, smooth=not args.no_smoothing)
         lheader, frames = _infer(args, True)
     if not frames:
         raise UserError(f"{inp}: no usable frames")
 
     if out_kind == ".landmarks.jsonl":
-        with LandmarkJournal(args.output, lheader) as j:
-            for f in frames:
-                j.write(f)
+        try:
+            with LandmarkJournal(args.output, lheader) as j:
+                for f in frames:
+                    j.write(f)
+        except OSError as exc:
+            raise UserError(f"cannot write {args.output}: {exc.strerror or exc}") from None
     else:
         cfg = SolverConfig(mirror=args.mirror, smoothing=not args.no_smoothing, grounding=not args.no_grounding)
         poses = solve_batch(frames, skel, cfg)

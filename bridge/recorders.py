@@ -162,4 +162,8 @@ def make_recorders(paths: list[str], *, skeleton: Skeleton, avatar, avatar_label
         for r in out:
             r.close()
         raise
+    except OSError as exc:
+        for r in out:
+            r.close()
+        raise RecorderError(f"cannot record {exc.filename or paths}: {exc.strerror or exc}") from None
     return out

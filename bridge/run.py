@@ -194,8 +194,13 @@ def run_main(args: argparse.Namespace) -> int:
     label = "default" if s.avatar is None else Path(s.avatar).name
     source, estimator, loop, described = choose_source(s)
     bake_avatar = _load_bake_avatar(s, avatar)
-    recorders = make_recorders(s.record, skeleton=skeleton, avatar=bake_avatar, avatar_label=label,
-                               mirror=s.mirror, source=Path(source.name).name, fps=source.fps)
+    for rec in s.record:
+        p = Path(rec)
+        if p.is_dir():
+            raise UserError(f"--record {rec}: is a folder, give a file name")
+        if Path(source.name).exists() and p.exists() and p.resolve() == Path(source.name).resolve():
+            raise UserError(f"--record {rec}: that is the source being replayed; record to another file")
+    recorders: list = []
     telemetry = Telemetry()
     solver_config = SolverConfig(mirror=s.mirror, smoothing=not s.no_smoothing)
     warm_up(skeleton, solver_config)
@@ -218,6 +223,10 @@ def run_main(args: argparse.Namespace) -> int:
                           lambda: {**telemetry.snapshot(), **vmc_status()})
             outputs.append(FnOutput("ws", ws.publish))
             closers.append(ws.stop)
+        # Recordings are opened (and existing files replaced) only once every output is up, so a
+        # failed start never wipes an earlier recording.
+        recorders = make_recorders(s.record, skeleton=skeleton, avatar=bake_avatar, avatar_label=label,
+                                   mirror=s.mirror, source=Path(source.name).name, fps=source.fps)
         pipe = Pipeline(source, solver, outputs, recorders, estimator, telemetry,
                         PipelineConfig(speed=s.speed, loop=loop, out_fps=s.fps, log_interval=s.log_interval))
         _banner(described, vmc_targets, ws, s)

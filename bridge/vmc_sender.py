@@ -16,7 +16,7 @@ from core.pose import Pose
 from core.skeleton import Skeleton
 from protocols.vmc import DEFAULT_PORT, VmcEncoder, VmcProfile
 
-log = logging.getLogger(__name__)
+log = logging.getLogger("posebridge.vmc")
 
 #: Seconds between two log lines about the same failing target.
 _LOG_EVERY = 10.0

@@ -41,7 +41,7 @@ from bridge.errors import UserError
 from core.pose import Pose
 from protocols import ws_messages
 
-log = logging.getLogger(__name__)
+log = logging.getLogger("posebridge.ws")
 
 VIEWER_DIR = Path(__file__).with_name("viewer")
 #: Where ``npm ci`` puts three and @pixiv/three-vrm (the repository root's package.json); a

@@ -88,7 +88,10 @@ def as_rows(values, *, what: str = "landmarks") -> np.ndarray:
 
     Missing visibility/presence become 1.0. Raises ValueError with a short reason otherwise.
     """
-    arr = np.asarray(values, dtype=np.float64)
+    try:
+        arr = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what}: expected 33 rows of numbers") from None
     if arr.ndim != 2 or arr.shape[0] != COUNT or arr.shape[1] not in (3, 4, 5):
         raise ValueError(f"{what}: expected 33 rows of 3, 4 or 5 numbers, got shape {tuple(arr.shape)}")
     if not np.all(np.isfinite(arr)):

@@ -107,7 +107,7 @@ def iter_landmark_file(path: str | os.PathLike, report: ReadReport | None = None
     report = report if report is not None else ReadReport()
     p = Path(path)
     try:
-        fh = open(p, "r", encoding="utf-8")
+        fh = open(p, "r", encoding="utf-8-sig")
     except OSError as exc:
         raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
     try:
@@ -143,7 +143,7 @@ def iter_landmark_file(path: str | os.PathLike, report: ReadReport | None = None
                         return
                     report.skipped.append((line_no, f"not JSON ({exc.msg})"))
                     continue
-                except ValueError as exc:
+                except (ValueError, TypeError) as exc:
                     report.skipped.append((line_no, str(exc)))
                     continue
                 if frame.t < last_t:
@@ -164,7 +164,7 @@ def read_mediapipe_json(path, fps: float, report: ReadReport | None = None
     """MediaPipe/tfjs-style ``[frames][33][x, y, z(, visibility)]`` world landmarks (metres, y down)."""
     report = report if report is not None else ReadReport()
     try:
-        data = json.loads(Path(path).read_text(encoding="utf-8"))
+        data = json.loads(Path(path).read_text(encoding="utf-8-sig"))
     except OSError as exc:
         raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:

@@ -39,6 +39,10 @@ def pose_to_json(pose: Pose) -> dict:
     """The contract's frame object. Rotations rounded to 7 decimals (≈ 1e-5 degrees)."""
     rows = np.round(pose.rotations, 7).tolist()
     rots = dict(zip(pose.bones, rows))
+    # The contract's 17 bones are always there: an avatar without a chest or neck gets identity
+    # for them (its spine / head already carry the whole rotation).
+    for name in POSE_MINIMUM:
+        rots.setdefault(name, [0.0, 0.0, 0.0, 1.0])
     return {"t": round(float(pose.t), 6), "tracked": bool(pose.tracked),
             "hips_position": np.round(pose.hips_position, 6).tolist(), "rotations": rots}
 
@@ -56,19 +60,25 @@ def pose_from_json(obj) -> Pose:
     if missing:
         raise ValueError(f"rotations lack {', '.join(missing)}")
     names = tuple(n for n in rots if n in BY_NAME)
-    q = np.asarray([rots[n] for n in names], dtype=np.float64)
+    try:
+        hp = np.asarray(obj.get("hips_position", [0.0, 0.0, 0.0]), dtype=np.float64)
+        q = np.asarray([rots[n] for n in names], dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError("rotations and hips_position must hold numbers") from None
     if q.shape != (len(names), 4) or not np.all(np.isfinite(q)):
         raise ValueError("rotations must be finite [x, y, z, w] quaternions")
-    hp = np.asarray(obj.get("hips_position", [0.0, 0.0, 0.0]), dtype=np.float64)
     if hp.shape != (3,) or not np.all(np.isfinite(hp)):
         raise ValueError("hips_position must be 3 finite numbers")
-    return Pose(float(t), bool(obj.get("tracked", True)), names, q, hp)
+    tracked = obj.get("tracked", True)
+    if not isinstance(tracked, bool):
+        raise ValueError("'tracked' must be true or false")
+    return Pose(float(t), tracked, names, q, hp)
 
 
 def read_pose_file(path, report: ReadReport | None = None) -> tuple[PoseHeader, list[Pose]]:
     report = report if report is not None else ReadReport()
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        text = Path(path).read_text(encoding="utf-8-sig")
     except OSError as exc:
         raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
     except UnicodeDecodeError:
@@ -93,7 +103,7 @@ def read_pose_file(path, report: ReadReport | None = None) -> tuple[PoseHeader, 
                 report.truncated_tail = True
             else:
                 report.skipped.append((n, f"not JSON ({exc.msg})"))
-        except ValueError as exc:
+        except (ValueError, TypeError) as exc:
             report.skipped.append((n, str(exc)))
     return header, poses
 

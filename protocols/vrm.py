@@ -121,8 +121,14 @@ def humanoid_bones(gltf: dict, name: str = "avatar") -> tuple[int, dict[str, int
 def load_avatar(path: str | os.PathLike) -> Avatar:
     """Load a .vrm file. Raises FormatError (one line) for anything unusable."""
     glb = read_glb(path)
-    version, bones = humanoid_bones(glb.json, str(path))
-    world, lrot, parent = node_transforms(glb.json)
+    try:
+        version, bones = humanoid_bones(glb.json, str(path))
+        world, lrot, parent = node_transforms(glb.json)
+    except FormatError as exc:
+        msg = str(exc)
+        raise FormatError(msg if msg.startswith(str(path)) else f"{path}: {msg}") from None
+    except (ValueError, TypeError, KeyError, AttributeError, IndexError) as exc:
+        raise FormatError(f"{path}: malformed VRM ({type(exc).__name__}: {exc})") from None
     pos = {b: world[n, :3, 3] for b, n in bones.items()}
     if version == 0:
         pos = {b: vrm0_to_vrm1_position(p) for b, p in pos.items()}
@@ -130,4 +136,10 @@ def load_avatar(path: str | os.PathLike) -> Avatar:
         skel = build_skeleton(pos, label=Path(path).name)
     except ValueError as exc:
         raise FormatError(f"{path}: {exc}") from None
+    ix, r = skel.index, skel.rest
+    segments = [("hips", "head")] + [(f"{s}{a}", f"{s}{b}") for s in ("left", "right")
+                                     for a, b in (("UpperArm", "LowerArm"), ("LowerArm", "Hand"),
+                                                  ("UpperLeg", "LowerLeg"), ("LowerLeg", "Foot"))]
+    if not np.all(np.isfinite(r)) or any(np.linalg.norm(r[ix[b]] - r[ix[a]]) < 1e-3 for a, b in segments):
+        raise FormatError(f"{path}: unusable skeleton: limb or spine bones of zero length")
     return Avatar(str(path), glb, version, bones, world, lrot, parent, skel)

@@ -93,3 +93,50 @@ def test_bad_lines_are_skipped_and_reported_with_line_numbers(tmp_path):
     assert "truncated" in proc.stderr
     _, poses = read_pose_file(out)
     assert len(poses) == good_frames - 3
+
+
+def test_unwritable_outputs_are_one_line(tmp_path):
+    (tmp_path / "afile").write_text("x")
+    (tmp_path / "adir.vrma").mkdir()
+    for out in (tmp_path / "afile" / "a.pose.jsonl", tmp_path / "adir.vrma"):
+        assert "cannot write" in one_error_line(posebridge("convert", str(ORACLE), "-o", str(out)))
+    assert not [p for p in tmp_path.iterdir() if ".tmp" in p.name]   # no temp files left behind
+
+
+def test_malformed_lines_of_any_type_are_skipped(tmp_path):
+    lines = ORACLE.read_text().splitlines()
+    lines[2] = json.dumps({"t": 0.2, "world": {"a": 1}})
+    src = tmp_path / "odd.landmarks.jsonl"
+    src.write_text("\n".join(lines) + "\n")
+    proc = posebridge("convert", str(src), "-o", str(tmp_path / "o.pose.jsonl"))
+    assert proc.returncode == 0 and f"{src}:3:" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_broken_avatars_are_one_line(tmp_path):
+    robot = (Path(__file__).with_name("fixtures") / "avatars" / "addon_debug_robot_vrm1.vrm").read_bytes()
+    bad = tmp_path / "bad.vrm"
+    bad.write_bytes(robot[: len(robot) // 2])
+    assert "truncated" in one_error_line(posebridge("convert", str(ORACLE), "-o", str(tmp_path / "o.pose.jsonl"), "--avatar", str(bad)))
+    # A VRM whose humanoid is the wrong JSON type.
+    from protocols.glb import parse_glb
+    glb = parse_glb(robot)
+    glb.json["extensions"]["VRMC_vrm"]["humanoid"] = []
+    bad.write_bytes(glb.to_bytes())
+    assert "malformed VRM" in one_error_line(posebridge("convert", str(ORACLE), "-o", str(tmp_path / "o.pose.jsonl"), "--avatar", str(bad)))
+
+
+def test_an_avatar_without_chest_or_neck_still_writes_the_contract_bones(tmp_path):
+    from protocols.glb import parse_glb
+    robot = (Path(__file__).with_name("fixtures") / "avatars" / "addon_debug_robot_vrm1.vrm").read_bytes()
+    glb = parse_glb(robot)
+    hb = glb.json["extensions"]["VRMC_vrm"]["humanoid"]["humanBones"]
+    for b in ("chest", "upperChest", "neck", "leftShoulder", "rightShoulder"):
+        hb.pop(b, None)
+    avatar = tmp_path / "nochest.vrm"
+    avatar.write_bytes(glb.to_bytes())
+    out = tmp_path / "nc.pose.jsonl"
+    assert posebridge("convert", str(ORACLE), "-o", str(out), "--avatar", str(avatar)).returncode == 0
+    _, poses = read_pose_file(out)
+    assert len(poses) == 65 and {"chest", "neck"} <= set(poses[0].bones)
+    proc = posebridge("convert", str(out), "-o", str(tmp_path / "nc.vrma"), "--avatar", str(avatar))
+    assert proc.returncode == 0, proc.stderr

@@ -380,3 +380,19 @@ def test_bad_input_is_one_line_and_a_nonzero_exit(tmp_path, args, needle):
     lines = [l for l in p.stderr.splitlines() if l.strip()]
     assert len(lines) == 1 and needle in lines[0], p.stderr
     assert "Traceback" not in p.stderr
+
+
+def test_a_failed_start_leaves_earlier_recordings_alone(tmp_path):
+    """The WebSocket port is taken: the run refuses to start, and the file it would have
+    recorded to keeps its old content."""
+    keep = tmp_path / "keep.pose.jsonl"
+    keep.write_text("an earlier recording\n")
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        port = busy.getsockname()[1]
+        p = subprocess.run([sys.executable, "-m", "bridge.cli", "run", "--source", str(SAMPLE_RECORDING), "--no-vmc",
+                            "--ws", f"127.0.0.1:{port}", "--record", str(keep)],
+                           capture_output=True, text=True, cwd=ROOT, env=_env(), timeout=60)
+    assert p.returncode != 0 and "Traceback" not in p.stderr
+    assert keep.read_text() == "an earlier recording\n"
