@@ -5,6 +5,7 @@ Errors the user can fix print one line on stderr and exit non-zero; never a trac
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from bridge.errors import UserError
@@ -59,6 +60,10 @@ COMMANDS = {"run": _run, "convert": _convert, "bench": _bench, "models": _models
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    # OpenCV's and FFmpeg's own chatter (a missing camera, a broken video) would break the
+    # one-line error rule; our messages say what went wrong.
+    os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
+    os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
     if not argv or argv[0] in ("-h", "--help"):
         print("usage: posebridge {run,convert,bench,models} ...\n"
               "  run       stream a camera, video or landmark file to VMC and WebSocket (and record)\n"

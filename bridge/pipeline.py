@@ -311,7 +311,9 @@ class Pipeline:
             th.join(max(0.0, deadline - time.monotonic()))
         self._rec_q.put(None)
         if self._rec_thread is not None:
-            self._rec_thread.join(max(0.2, deadline - time.monotonic()))
+            # Journals are flushed per frame, so draining is quick; a slow disk still gets a full
+            # second before the recorders are closed under it.
+            self._rec_thread.join(max(1.0, deadline - time.monotonic()))
         errors = list(self._disabled_recorders.values())
         for r in self.recorders:
             try:

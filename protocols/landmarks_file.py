@@ -100,9 +100,9 @@ def iter_landmark_file(path: str | os.PathLike, report: ReadReport | None = None
                        ) -> tuple[LandmarkHeader, Iterator[LandmarkFrame]]:
     """Open a landmark file: returns its header and a lazy frame iterator.
 
-    Bad lines are skipped and recorded in ``report``; a final line without a newline that does not
-    parse is taken as a crashed journal's truncated tail. Raises FormatError for a bad header or
-    when ``t`` goes backwards.
+    Bad lines (including a ``t`` that goes backwards) are skipped and recorded in ``report``; a
+    final line without a newline that does not parse is taken as a crashed journal's truncated
+    tail. Raises FormatError for a bad header.
     """
     report = report if report is not None else ReadReport()
     p = Path(path)
@@ -147,7 +147,8 @@ def iter_landmark_file(path: str | os.PathLike, report: ReadReport | None = None
                     report.skipped.append((line_no, str(exc)))
                     continue
                 if frame.t < last_t:
-                    raise FormatError(f"{path}:{line_no}: 't' goes backwards ({frame.t} after {last_t})")
+                    report.skipped.append((line_no, f"'t' goes backwards ({frame.t} after {last_t})"))
+                    continue
                 last_t = frame.t
                 yield frame
 

@@ -25,7 +25,7 @@ MEDIAPIPE_REFERENCE_MS = (18.0, 21.0)
 
 
 def _err(msg: str) -> None:
-    print(f"posebridge: {msg}", file=sys.stderr)
+    print(f"posebridge: error: {msg}", file=sys.stderr)
 
 
 # --------------------------------------------------------------------------------------------------
