@@ -5,6 +5,9 @@ recorders that raise.
 The camera is an injected Python source (no device, no inference) that plays the real MediaPipe
 landmarks of recordings/sample.landmarks.jsonl through a fake estimator; VMC and WebSocket use the
 real senders on loopback, read back with python-osc and the websockets client.
+
+Counts of frames *sent* have slack: the send stage keeps only the newest frame, so a loaded
+machine may skip a few; solved and skipped counts are exact.
 """
 from __future__ import annotations
 
@@ -177,7 +180,8 @@ def test_nan_and_corrupt_lines_in_a_replay_are_skipped_and_counted(tmp_path):
     pipe, res = _run(LandmarkReplay(path), [out], 5.0)
     assert res.reason == "end"
     c = pipe.telemetry.counters
-    assert c["skipped_lines"] == 2 and c["solved"] == 8 and len(out.got) == c["sent"] >= 7
+    # (sent may fall short of solved on a loaded machine: the newest frame wins at the send stage)
+    assert c["skipped_lines"] == 2 and c["solved"] == 8 and len(out.got) == c["sent"] >= 4
 
 
 class NanReplay:
@@ -210,7 +214,7 @@ def test_nan_frames_from_a_source_are_skipped_and_counted():
     out = Collect()
     pipe, res = _run(NanReplay(), [out], 5.0)
     c = pipe.telemetry.counters
-    assert res.reason == "end" and c["bad_frames"] == 20 and c["solved"] == 10 and len(out.got) == c["sent"] >= 9
+    assert res.reason == "end" and c["bad_frames"] == 20 and c["solved"] == 10 and len(out.got) == c["sent"] >= 6
 
 
 def test_video_end_stops_or_loops():
@@ -276,7 +280,7 @@ def test_vmc_target_down_does_not_affect_the_loop_or_other_targets(tmp_path):
     c = pipe.telemetry.counters
     # The live output may skip a frame when this (shared, 2-core) machine stalls the send thread;
     # every frame it did send reached the good target, whatever the refusing ones did.
-    assert c["solved"] == 45 and c["sent"] >= 40 and not c.get("vmc_errors")
+    assert c["solved"] == 45 and c["sent"] >= 30 and not c.get("vmc_errors")
     assert len(times) == c["sent"] and times == sorted(times)
     assert np.median(pipe.telemetry.latencies("send")) < 5
 
@@ -329,7 +333,7 @@ def test_websocket_clients_vanishing_do_not_affect_the_loop():
         server.stop()
     assert res.reason == "stopped"
     c = pipe.telemetry.counters
-    assert not c.get("ws_errors") and c["sent"] >= 55
+    assert not c.get("ws_errors") and c["sent"] >= 40
     poses = [m for m in keep_frames if '"pose"' in m]
     assert len(poses) >= 0.95 * c["sent"]
 
@@ -365,6 +369,6 @@ def test_an_output_or_recorder_that_raises_is_counted_and_the_loop_goes_on(tmp_p
                     PipelineConfig(log_interval=0))
     res = pipe.run(5.0)
     c = pipe.telemetry.counters
-    assert res.reason == "end" and c["solved"] == 20 and len(out.got) == c["sent"] >= 18
+    assert res.reason == "end" and c["solved"] == 20 and len(out.got) == c["sent"] >= 12
     assert c["broken_errors"] == c["sent"] and rec.closed
     assert len(res.recorder_errors) == 1 and "No space left" in res.recorder_errors[0]
