@@ -244,6 +244,11 @@ def run_main(args: argparse.Namespace) -> int:
         raise
     finally:
         _close_outputs(closers, CLOSE_DEADLINE_S)
+        if estimator is not None:
+            try:
+                estimator.close()
+            except Exception:
+                pass
     c = telemetry.snapshot()["counters"]
     why = {"end": "the source ended", "stopped": "stopped", "error": "error"}.get(result.reason, result.reason)
     # dropped_*: frames a busy later stage skipped (latest frame wins), not lost recordings.

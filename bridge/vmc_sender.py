@@ -61,8 +61,12 @@ class _Target:
         except socket.gaierror as exc:
             raise VmcTargetError(f"VMC target {host}:{port}: cannot resolve the host ({exc.strerror})") from None
         self.sock = socket.socket(family, socket.SOCK_DGRAM)
-        self.sock.setblocking(False)
-        self.sock.connect(addr)  # connected: refusals come back on this socket only
+        try:
+            self.sock.setblocking(False)
+            self.sock.connect(addr)  # connected: refusals come back on this socket only
+        except OSError:
+            self.sock.close()
+            raise
         self._logged = -_LOG_EVERY
 
     def send(self, datagrams: list[bytes]) -> None:
