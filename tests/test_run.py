@@ -396,3 +396,30 @@ def test_a_failed_start_leaves_earlier_recordings_alone(tmp_path):
                            capture_output=True, text=True, cwd=ROOT, env=_env(), timeout=60)
     assert p.returncode != 0 and "Traceback" not in p.stderr
     assert keep.read_text() == "an earlier recording\n"
+
+
+def test_video_source_runs_real_inference_into_vmc_and_a_journal(tmp_path):
+    """The whole live path on real footage: the squats video → BlazePose on onnxruntime → solver
+    → VMC on loopback, with a landmark journal that matches MediaPipe's own VIDEO-mode output."""
+    video = SHARED / "footage" / "pose_squats.mp4"
+    oracle = read_landmark_file(SHARED / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl")[1]
+    rx = Receiver()
+    try:
+        p = subprocess.run(EXE + ["run", "--source", str(video), "--speed", "2", "--no-ws", "--vmc",
+                                  f"127.0.0.1:{rx.port}", "--record", "v.landmarks.jsonl", "--record", "v.vrma"],
+                           cwd=tmp_path, env=_env(), capture_output=True, text=True, timeout=120)
+        time.sleep(0.3)
+    finally:
+        rx.close()
+    assert p.returncode == 0, p.stderr
+    _, frames = read_landmark_file(tmp_path / "v.landmarks.jsonl")
+    assert len(frames) >= 30                      # a busy stage may skip a frame, never many
+    by_t = {round(f.t, 3): f for f in oracle}
+    errs = [np.linalg.norm(f.world[:, :3] - by_t[round(f.t, 3)].world[:, :3], axis=1)
+            for f in frames if f.world is not None and round(f.t, 3) in by_t]
+    # Frames skipped under load change what the tracker sees, so this is looser than the
+    # inference tests' 10 mm (tests/test_inference.py).
+    assert len(errs) >= 30 and np.median(np.concatenate(errs)) < 0.03   # metres
+    bones = {m.params[0] for _, m in rx.messages if m.address == "/VMC/Ext/Bone/Pos"}
+    assert {"Hips", "LeftUpperArm", "RightLowerLeg", "Head"} <= bones
+    assert read_glb(tmp_path / "v.vrma").json["extensions"]["VRMC_vrm_animation"]["specVersion"] == "1.0"
