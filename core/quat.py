@@ -227,8 +227,12 @@ def make_continuous(q: np.ndarray, prev: np.ndarray | None = None) -> np.ndarray
     if q.shape[0] == 0:
         return q
     if prev is not None:
-        q[0] = np.where((q[0] * prev).sum(-1, keepdims=True) < 0, -q[0], q[0])
-    d = (q[1:] * q[:-1]).sum(-1)
-    flips = np.concatenate((np.zeros((1,) + d.shape[1:], dtype=bool), d < 0), axis=0)
-    parity = np.cumsum(flips, axis=0) % 2 == 1
-    return np.where(parity[..., None], -q, q)
+        q[0] *= np.where((q[0] * prev).sum(-1, keepdims=True) < 0, -1.0, 1.0)
+    if q.shape[0] == 1:
+        return q
+    flips = (q[1:] * q[:-1]).sum(-1) < 0
+    # Each flip changes the sign of everything after it: the parity of the running count.
+    sign = np.ones(q.shape[:-1])
+    sign[1:] -= 2.0 * (np.cumsum(flips, axis=0) & 1)
+    q *= sign[..., None]
+    return q
