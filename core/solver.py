@@ -65,7 +65,8 @@ class SolverConfig:
 
 
 # ---------------------------------------------------------------------------------------------
-# Bases from landmark points. Each takes points (..., 33, 3) and returns (primary, secondary).
+# Landmark vectors. Every vector a basis or a limb needs is a fixed linear combination of the 33
+# points, so one matrix product (``_WEIGHTS @ points``) makes them all, live or batch.
 
 def _mid(p: np.ndarray, a: int, b: int) -> np.ndarray:
     return 0.5 * (p[..., a, :] + p[..., b, :])
