@@ -23,7 +23,7 @@ from protocols import FormatError
 from protocols.landmarks_file import LandmarkHeader, LandmarkJournal
 from protocols.pose_file import PoseHeader, PoseJournal
 
-SUFFIXES = (".landmarks.jsonl", ".pose.jsonl", ".vrma", ".vrm")
+SUFFIXES = (".landmarks.jsonl", ".pose.jsonl", ".vrma", ".vrm", ".bvh")
 
 
 class RecorderError(FormatError):
@@ -152,6 +152,9 @@ def make_recorders(paths: list[str], *, skeleton: Skeleton, avatar, avatar_label
             elif kind == ".vrma":
                 write_vrma = _writer("protocols.vrma", "write_vrma", p)
                 out.append(AnimationRecorder(p, lambda tmp, poses, w=write_vrma: w(tmp, poses, skeleton)))
+            elif kind == ".bvh":
+                write_bvh = _writer("protocols.bvh", "write_bvh", p)
+                out.append(AnimationRecorder(p, lambda tmp, poses, w=write_bvh: w(tmp, poses, skeleton)))
             else:
                 if avatar is None:
                     raise RecorderError(f"cannot record {p}: a baked .vrm needs --avatar FILE.vrm "

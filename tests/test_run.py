@@ -423,3 +423,12 @@ def test_video_source_runs_real_inference_into_vmc_and_a_journal(tmp_path):
     bones = {m.params[0] for _, m in rx.messages if m.address == "/VMC/Ext/Bone/Pos"}
     assert {"Hips", "LeftUpperArm", "RightLowerLeg", "Head"} <= bones
     assert read_glb(tmp_path / "v.vrma").json["extensions"]["VRMC_vrm_animation"]["specVersion"] == "1.0"
+
+
+def test_record_bvh_on_stop(tmp_path):
+    from protocols.bvh import read_bvh
+    p = subprocess.run(EXE + ["run", "--source", str(SAMPLE_RECORDING), "--duration", "2", "--no-vmc", "--no-ws",
+                              "--record", "r.bvh"], cwd=tmp_path, env=_env(), capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    clip = read_bvh(tmp_path / "r.bvh")
+    assert clip.rotations.shape[0] >= 30 and "leftUpperArm" in clip.names
