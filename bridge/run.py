@@ -47,7 +47,7 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     a("--ws", metavar="HOST:PORT", help="WebSocket stream and viewer address (default 127.0.0.1:8765)")
     a("--no-ws", action="store_true", default=None, help="no WebSocket stream or viewer")
     a("--record", metavar="PATH", action="append",
-      help="record to .landmarks.jsonl, .pose.jsonl, .vrma or .vrm (repeatable)")
+      help="record to .landmarks.jsonl, .pose.jsonl, .vrma, .vrm or .bvh (repeatable)")
     a("--avatar", metavar="FILE.vrm", help="the avatar to solve for and show (default: the bundled mannequin)")
     a("--mirror", action="store_true", default=None, help="the avatar mirrors the person")
     a("--no-smoothing", action="store_true", default=None, help="turn every temporal filter off")
