@@ -23,6 +23,7 @@ import pytest
 from websockets.asyncio.client import connect
 from websockets.exceptions import InvalidStatus
 
+from bridge.bench_outputs import Readers
 from bridge.ws_server import WsServer, WsServerError
 from core.skeleton import default_skeleton
 from core.solver import solve_batch
@@ -115,41 +116,6 @@ def _stalled_client(port: int) -> socket.socket:
     return s
 
 
-#: The 20 readers run in a process of their own, as browsers would: in this process they would
-#: compete with the server thread for the GIL and measure the test harness, not the server.
-_READERS = r"""
-import asyncio, json, sys
-from websockets.asyncio.client import connect
-
-async def main(url, n):
-    counts = [0] * n
-    ready = [asyncio.Event() for _ in range(n)]
-    stop = asyncio.Event()
-
-    async def one(i):
-        async with connect(url) as ws:
-            json.loads(await ws.recv())
-            ready[i].set()
-            while not stop.is_set():
-                try:
-                    msg = await asyncio.wait_for(ws.recv(), 0.2)
-                except asyncio.TimeoutError:
-                    continue
-                if json.loads(msg)["type"] == "pose":
-                    counts[i] += 1
-
-    tasks = [asyncio.create_task(one(i)) for i in range(n)]
-    await asyncio.gather(*(r.wait() for r in ready))
-    print("READY", flush=True)
-    await asyncio.get_running_loop().run_in_executor(None, sys.stdin.readline)
-    stop.set()
-    await asyncio.gather(*tasks)
-    print(json.dumps(counts), flush=True)
-
-asyncio.run(main(sys.argv[1], int(sys.argv[2])))
-"""
-
-
 def _block(srv: WsServer, pose, timeout: float = 30.0) -> None:
     """Publish fast until the server can send the stalled client nothing more (its TCP buffers,
     a few MB on loopback, are full), so that it is stalled for the whole measurement."""
@@ -174,10 +140,10 @@ def test_twenty_clients_keep_the_frame_rate_while_one_never_reads(solved):
         stalled = _stalled_client(srv.port)
         _block(srv, solved[0])
         stalled_sent = max(srv.status()["ws"]["per_client"], key=lambda c: c["dropped"])["sent"]
-        readers = subprocess.Popen([sys.executable, "-c", _READERS, srv.ws_url, str(n_clients)],
-                                   stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+        # The 20 readers run in a process of their own, as browsers would: in this process they
+        # would compete with the server thread for the GIL and measure the harness, not the server.
+        readers = Readers(srv.ws_url, n_clients)
         try:
-            assert readers.stdout.readline().strip() == "READY"
             assert srv.status()["ws"]["clients"] == n_clients + 1
             publish_times = []
             t0 = time.perf_counter()
@@ -190,12 +156,9 @@ def test_twenty_clients_keep_the_frame_rate_while_one_never_reads(solved):
                 publish_times.append(time.perf_counter() - a)
             time.sleep(0.5)
             status = srv.status()["ws"]
-            readers.stdin.write("STOP\n")
-            readers.stdin.flush()
-            counts = json.loads(readers.stdout.readline())
-            assert readers.wait(10) == 0
+            counts = readers.finish()["ws"]
         finally:
-            readers.kill()
+            readers.proc.kill()
             stalled.close()
     published = len(poses)
     stalled = max(status["per_client"], key=lambda c: c["dropped"])
