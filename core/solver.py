@@ -116,6 +116,8 @@ _LIMB_A = np.array([j[0] for j in _LIMB_JOINTS])
 _LIMB_B = np.array([j[1] for j in _LIMB_JOINTS])
 _LIMB_C = np.array([j[2] for j in _LIMB_JOINTS])
 _WEIGHTS = _vector_weights()
+_LIMB_PARENT = np.array([_B_TOP, _B_TOP, _B_HIPS, _B_HIPS])
+_REF_FRAMES = np.array([_B_TOP, _B_TOP, _B_HIPS, _B_HIPS, _B_LFOOT, _B_RFOOT])
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -180,7 +182,7 @@ class _Rig:
     limb_f0: np.ndarray            # (4, 3) rest lower-bone directions
     limb_h: np.ndarray             # (4, 3) rest hinge axes (⊥ u0)
     limb_hinge: np.ndarray         # (4, 3) hinge axes used for the lower bone (⊥ f0)
-    limb_rest_frames: np.ndarray   # (4, 3, 3)
+    limb_rest_frames_t: np.ndarray  # (4, 3, 3) inverses of the limbs' rest frames
     torso: list[int]               # indices of spine, chest, upperChest present
     neck: int | None
     head: int
@@ -188,11 +190,14 @@ class _Rig:
     limb_bones: np.ndarray         # (4, 3) indices of upper, lower, end bones
     toes: list[int]
     gate: np.ndarray               # (33, B): 1 where a landmark's visibility gates a bone
+    ref_axes: np.ndarray           # (6, 3) rest hinge axes of the 4 limbs, then of the 2 legs again
+    blend_sin: np.ndarray          # (2, 4) sines of the roll blend range per limb (low, high)
+    max_hinge: np.ndarray          # (4,) hinge limits, radians
     leg_chain: float               # hip→knee→ankle, rest, metres
     ground_offset: float           # rest height of the heel landmarks above y = 0
 
 
-def _build_rig(skel: Skeleton) -> _Rig:
+def _build_rig(skel: Skeleton, cfg: SolverConfig) -> _Rig:
     ix = skel.index
     m = skel.markers
     vec = _WEIGHTS @ m
@@ -222,12 +227,15 @@ def _build_rig(skel: Skeleton) -> _Rig:
             np.linalg.norm(m[L.RIGHT_KNEE] - m[L.RIGHT_HIP]) + np.linalg.norm(m[L.RIGHT_ANKLE] - m[L.RIGHT_KNEE])]
     return _Rig(
         skel=skel, rest_frames=rest_frames, rest_frames_t=np.swapaxes(rest_frames, -1, -2).copy(), limb_u0=u0, limb_f0=f0, limb_h=h, limb_hinge=hinge,
-        limb_rest_frames=_frame_matrix(u0, h), torso=torso, neck=ix.get("neck"), head=ix["head"],
+        limb_rest_frames_t=np.swapaxes(_frame_matrix(u0, h), -1, -2).copy(), torso=torso, neck=ix.get("neck"), head=ix["head"],
         shoulders=[ix[n] for n in ("leftShoulder", "rightShoulder") if n in ix], limb_bones=limb_bones,
         toes=[ix[n] for n in ("leftToes", "rightToes") if n in ix],
         gate=np.stack([np.isin(np.arange(L.COUNT), g).astype(np.float64) for g in groups], axis=1),
         leg_chain=float(np.mean(legs)),
         ground_offset=float(np.mean(m[[L.LEFT_HEEL, L.RIGHT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_FOOT_INDEX], 1])),
+        ref_axes=np.concatenate((h, h[2:])),
+        blend_sin=np.sin(np.radians(np.array([cfg.arm_roll_blend_deg] * 2 + [cfg.leg_roll_blend_deg] * 2))).T.copy(),
+        max_hinge=np.radians([cfg.elbow_max_deg] * 2 + [cfg.knee_max_deg] * 2),
     )
 
 
@@ -264,17 +272,21 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     local = np.empty((N, B, 4))
     local[:] = ident
     local[:, 0] = q_hips
-    q_rel = quat.mul(quat.conj(q_hips), q_top)
-    if rig.torso:
-        share = quat.power(q_rel, 1.0 / len(rig.torso))
-        for i in rig.torso:
-            local[:, i] = share
-    q_rel = quat.mul(quat.conj(q_top), q_head)
+    # Torso: hips → top shared equally by the spine bones; top → head shared by neck and head.
+    # (One power() for all three shares.)
+    torso_rel = quat.mul(quat.conj(q_hips), q_top)
+    head_rel = quat.mul(quat.conj(q_top), q_head)
+    n_torso = max(len(rig.torso), 1)
+    neck_share = cfg.neck_share if rig.neck is not None else 1.0
+    shares = quat.power(np.stack((torso_rel, head_rel, head_rel), axis=1),
+                        np.array([1.0 / n_torso, neck_share, 1.0 - neck_share]))
+    for i in rig.torso:
+        local[:, i] = shares[:, 0]
     if rig.neck is not None:
-        local[:, rig.neck] = quat.power(q_rel, cfg.neck_share)
-        local[:, rig.head] = quat.power(q_rel, 1.0 - cfg.neck_share)
+        local[:, rig.neck] = shares[:, 1]
+        local[:, rig.head] = shares[:, 2]
     else:
-        local[:, rig.head] = q_rel
+        local[:, rig.head] = head_rel
 
     # Limbs: directions, hinge planes, roll references.
     vis_ok = (vis >= cfg.visibility_threshold) & tracked[:, None]
@@ -289,8 +301,10 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
         start = st.prev_u if st.prev_u is not None else \
             quat.rotate(np.stack([q_top[0], q_top[0], q_hips[0], q_hips[0]]), rig.limb_u0)
         u = np.where((last >= 0)[..., None], u[np.maximum(last, 0), np.arange(4)], start)
-    parent_q = np.stack((q_top, q_top, q_hips, q_hips), axis=1)  # (N, 4, 4)
-    body_ref = quat.rotate(parent_q, rig.limb_h)                 # first-frame / fallback roll
+    parent_q = qw[:, _LIMB_PARENT]                                # (N, 4, 4): top, top, hips, hips
+    # The parents' rest hinge axes (first-frame / fallback roll) and, for legs, the feet's.
+    refs = quat.rotate(qw[:, _REF_FRAMES], rig.ref_axes)         # (N, 6, 3)
+    body_ref, foot_ref = refs[:, :4], refs[:, 4:]
     cross = quat.cross(u, f)
     s = np.sqrt((cross * cross).sum(-1))
     n = cross / np.maximum(s, 1e-12)[..., None]
@@ -298,7 +312,7 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     # hyperextended knee, not a flipped leg.
     flip = (n[:, 2:] * body_ref[:, 2:]).sum(-1) < 0
     n[:, 2:] = np.where(flip[..., None], -n[:, 2:], n[:, 2:])
-    lo, hi = np.sin(np.radians(np.array([cfg.arm_roll_blend_deg] * 2 + [cfg.leg_roll_blend_deg] * 2))).T
+    lo, hi = rig.blend_sin
     w = smoothstep((s - lo) / (hi - lo), 0.0, 1.0) * plane_ok
     prev_u = st.prev_u if st.prev_u is not None else u[0]
     u_prev = np.concatenate((prev_u[None], u[:-1]), axis=0)
@@ -306,11 +320,10 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     b = w[..., None] * n
     # A straight leg also has the foot: the ankle barely twists, so the knee's hinge axis follows
     # the foot's lateral axis. Pull the carried roll toward it a little each frame it is seen.
-    q_feet = qw[:, [_B_LFOOT, _B_RFOOT]]
     foot_seen = plane_ok[:, 2:] & vis_ok[:, [L.LEFT_HEEL, L.RIGHT_HEEL]] & vis_ok[:, [L.LEFT_FOOT_INDEX, L.RIGHT_FOOT_INDEX]]
     wf = cfg.foot_roll_weight * foot_seen * (1.0 - w[:, 2:])
     A[:, 2:] *= (1.0 - wf)[..., None, None]
-    b[:, 2:] += wf[..., None] * quat.rotate(q_feet, rig.limb_h[2:])
+    b[:, 2:] += wf[..., None] * foot_ref
     r0 = st.roll if st.roll is not None else body_ref[0]
     if N == 1:
         r = (np.einsum("lij,lj->li", A[0], r0) + b[0])[None]
@@ -321,14 +334,13 @@ def _solve(rig: _Rig, cfg: SolverConfig, t: np.ndarray, pts: np.ndarray, vis: np
     weak = (r_perp * r_perp).sum(-1) < 1e-12
     if weak.any():
         r_perp = np.where(weak[..., None], body_ref - (body_ref * u).sum(-1, keepdims=True) * u, r_perp)
-    R_up = _frame_matrix(u, r_perp) @ np.swapaxes(rig.limb_rest_frames, -1, -2)
+    R_up = _frame_matrix(u, r_perp) @ rig.limb_rest_frames_t
     q_up = quat.from_matrix(R_up)                                # (N, 4, 4) world
     # Hinge angle of the lower bone in the upper bone's frame.
     f_l = quat.rotate(quat.conj(q_up), f)
     f0 = rig.limb_f0
     ang = np.arctan2((rig.limb_hinge * quat.cross(f0, f_l)).sum(-1), (f0 * f_l).sum(-1))
-    max_ang = np.radians([cfg.elbow_max_deg] * 2 + [cfg.knee_max_deg] * 2)
-    ang = np.clip(ang, 0.0, max_ang)
+    ang = np.clip(ang, 0.0, rig.max_hinge)
     q_hinge = quat.from_axis_angle(rig.limb_hinge, ang)
     q_low = quat.mul(q_up, q_hinge)
     q_end = qw[:, [_B_LHAND, _B_RHAND, _B_LFOOT, _B_RFOOT]]
@@ -396,7 +408,7 @@ class Solver:
     def __init__(self, skeleton: Skeleton, config: SolverConfig | None = None):
         self.skeleton = skeleton
         self.config = config or SolverConfig()
-        self._rig = _build_rig(skeleton)
+        self._rig = _build_rig(skeleton, self.config)
         self.reset()
 
     def reset(self) -> None:
