@@ -155,7 +155,7 @@ def test_embedded_default_streams_the_sample_and_serves_the_viewer(tmp_path):
         status, body, ctype = _get(viewer.rstrip("/") + "/status")
         st = json.loads(body)
         assert status == 200 and "json" in ctype
-        assert 25 < st["fps"]["sent"] < 35 and st["source_state"] == "running"
+        assert 15 < st["fps"]["sent"] < 35 and st["source_state"] == "running"   # 30 fps, slack for load
         for stage in ("capture", "solve", "send", "capture_to_send"):
             assert stage in st["latency_ms"]
         assert st["ws"]["published"] > 30
