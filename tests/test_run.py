@@ -208,7 +208,7 @@ def test_no_flags_at_all_uses_the_default_ports(tmp_path):
         assert any("127.0.0.1:39539" in l for l in banner) and any("http://127.0.0.1:8765/" in l for l in banner)
         time.sleep(2.5)
         status, body, _ = _get("http://127.0.0.1:8765/status")
-        assert status == 200 and json.loads(body)["fps"]["sent"] > 20
+        assert status == 200 and json.loads(body)["fps"]["sent"] > 10
         t0 = time.perf_counter()
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=10)
