@@ -53,7 +53,7 @@ def _warn(report: ReadReport, path: str) -> None:
         print(f"posebridge: warning: {len(lines) - MAX_WARNINGS} more skipped lines in {path}", file=sys.stderr)
 
 
-def _infer(args, skeleton_needed: bool) -> tuple[LandmarkHeader, list[LandmarkFrame]]:
+def _infer(args) -> tuple[LandmarkHeader, list[LandmarkFrame]]:
     try:
         from bridge.inference import PoseEstimator
         from bridge.inference.sources import open_frame_source
@@ -145,7 +145,7 @@ def convert_main(args: argparse.Namespace) -> int:
             from bridge.inference.cli import convert_to_landmarks
             return convert_to_landmarks(inp, args.output, mode=args.mode, fps=args.fps, threads=args.threads,
                                         provider=args.provider, smooth=not args.no_smoothing)
-        lheader, frames = _infer(args, True)
+        lheader, frames = _infer(args)
     if not frames:
         raise UserError(f"{inp}: no usable frames")
 

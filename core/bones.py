@@ -91,10 +91,3 @@ def effective_parent(name: str, present: set[str] | frozenset[str]) -> str | Non
         p = BY_NAME[p].parent
     return p
 
-
-def mirror_name(name: str) -> str:
-    if name.startswith("left"):
-        return "right" + name[4:]
-    if name.startswith("right"):
-        return "left" + name[5:]
-    return name

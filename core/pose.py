@@ -26,5 +26,3 @@ class Pose:
     def rotation(self, name: str) -> np.ndarray:
         return self.rotations[self.bones.index(name)]
 
-    def as_dict(self) -> dict[str, np.ndarray]:
-        return {n: self.rotations[i] for i, n in enumerate(self.bones)}

@@ -98,15 +98,6 @@ class Skeleton:
     def hips_height(self) -> float:
         return float(self.rest[self.index["hips"], 1])
 
-    @property
-    def leg_length(self) -> float:
-        """Hip joint → ankle → ground, averaged over both legs (metres)."""
-        i = self.index
-        out = []
-        for s in ("left", "right"):
-            up, lo, ft = self.rest[i[f"{s}UpperLeg"]], self.rest[i[f"{s}LowerLeg"]], self.rest[i[f"{s}Foot"]]
-            out.append(np.linalg.norm(lo - up) + np.linalg.norm(ft - lo) + ft[1])
-        return float(np.mean(out))
 
 
 def _marker_positions(j: dict[str, np.ndarray], scale: float) -> np.ndarray:

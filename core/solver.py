@@ -186,9 +186,7 @@ class _Rig:
     torso: list[int]               # indices of spine, chest, upperChest present
     neck: int | None
     head: int
-    shoulders: list[int]
     limb_bones: np.ndarray         # (4, 3) indices of upper, lower, end bones
-    toes: list[int]
     gate: np.ndarray               # (33, B): 1 where a landmark's visibility gates a bone
     ref_axes: np.ndarray           # (6, 3) rest hinge axes of the 4 limbs, then of the 2 legs again
     blend_sin: np.ndarray          # (2, 4) sines of the roll blend range per limb (low, high)
@@ -228,8 +226,7 @@ def _build_rig(skel: Skeleton, cfg: SolverConfig) -> _Rig:
     return _Rig(
         skel=skel, rest_frames=rest_frames, rest_frames_t=np.swapaxes(rest_frames, -1, -2).copy(), limb_u0=u0, limb_f0=f0, limb_h=h, limb_hinge=hinge,
         limb_rest_frames_t=np.swapaxes(_frame_matrix(u0, h), -1, -2).copy(), torso=torso, neck=ix.get("neck"), head=ix["head"],
-        shoulders=[ix[n] for n in ("leftShoulder", "rightShoulder") if n in ix], limb_bones=limb_bones,
-        toes=[ix[n] for n in ("leftToes", "rightToes") if n in ix],
+        limb_bones=limb_bones,
         gate=np.stack([np.isin(np.arange(L.COUNT), g).astype(np.float64) for g in groups], axis=1),
         leg_chain=float(np.mean(legs)),
         ground_offset=float(np.mean(m[[L.LEFT_HEEL, L.RIGHT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_FOOT_INDEX], 1])),

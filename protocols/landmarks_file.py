@@ -13,7 +13,7 @@ from typing import Iterator
 
 import numpy as np
 
-from core.landmarks import COUNT, LandmarkFrame, as_rows
+from core.landmarks import LandmarkFrame, as_rows
 from protocols import FormatError
 from protocols.journal import JsonlJournal
 
@@ -210,15 +210,3 @@ class LandmarkJournal(JsonlJournal):
     def write(self, frame: LandmarkFrame) -> None:
         self.write_obj(frame_to_json(frame))
 
-
-def frames_to_arrays(frames: list[LandmarkFrame]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Stack frames: ``t (N,)``, ``world (N, 33, 5)`` (NaN where untracked), ``tracked (N,) bool``."""
-    n = len(frames)
-    t = np.fromiter((f.t for f in frames), dtype=np.float64, count=n)
-    world = np.full((n, COUNT, 5), np.nan)
-    tracked = np.zeros(n, dtype=bool)
-    for i, f in enumerate(frames):
-        if f.world is not None:
-            world[i] = f.world
-            tracked[i] = True
-    return t, world, tracked

@@ -24,7 +24,6 @@ VRM0_TO_VRM1 = {
     "leftThumbProximal": "leftThumbMetacarpal", "leftThumbIntermediate": "leftThumbProximal",
     "rightThumbProximal": "rightThumbMetacarpal", "rightThumbIntermediate": "rightThumbProximal",
 }
-VRM1_TO_VRM0 = {v: k for k, v in VRM0_TO_VRM1.items()}
 
 
 @dataclass
@@ -48,10 +47,6 @@ class Avatar:
     parent: np.ndarray
     skeleton: Skeleton
 
-    def world_rotation(self, node: int) -> np.ndarray:
-        """Rest world rotation of a node (scale from its ancestors removed)."""
-        m = self.node_world[node, :3, :3]
-        return quat.from_matrix(m / np.linalg.norm(m, axis=0))
 
 
 def _node_local(node: dict) -> tuple[np.ndarray, np.ndarray]:
