@@ -99,7 +99,6 @@ class Skeleton:
         return float(self.rest[self.index["hips"], 1])
 
 
-
 def _marker_positions(j: dict[str, np.ndarray], scale: float) -> np.ndarray:
     """Rest landmark positions from joint positions (those the avatar lacks come from defaults)."""
     m = np.zeros((L.COUNT, 3))
