@@ -518,19 +518,24 @@ class Pipeline:
         except Exception:
             pass
 
+    def _drain(self, slot):
+        """Items from a hand-off until it is closed, or until a stop with nothing waiting."""
+        while True:
+            try:
+                item = slot.get(0.05)
+            except Closed:
+                return
+            if item is None:
+                if self.stop_event.is_set():
+                    return
+                continue
+            yield item
+
     def _inference_loop(self) -> None:
         tel, est = self.telemetry, self.estimator
         assert est is not None
         try:
-            while True:
-                try:
-                    item = self._frames.get(0.05)
-                except Closed:
-                    return
-                if item is None:
-                    if self.stop_event.is_set():
-                        return
-                    continue
+            for item in self._drain(self._frames):
                 t0 = time.perf_counter()
                 self._infer_started = t0
                 try:
@@ -616,15 +621,7 @@ class Pipeline:
     def _send_loop(self) -> None:
         tel = self.telemetry
         try:
-            while True:
-                try:
-                    item = self._poses.get(0.05)
-                except Closed:
-                    return
-                if item is None:
-                    if self.stop_event.is_set():
-                        return
-                    continue
+            for item in self._drain(self._poses):
                 t0 = time.perf_counter()
                 for out in self.outputs:
                     try:

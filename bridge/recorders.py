@@ -38,48 +38,47 @@ def kind_of(path: str | os.PathLike) -> str:
     raise RecorderError(f"cannot record {path}: the name must end in {', '.join(SUFFIXES)}")
 
 
-class LandmarkRecorder:
-    wants_landmarks = True
+class _JournalRecorder:
+    """A journal (landmark or pose) written and flushed frame by frame."""
 
-    def __init__(self, path: str | os.PathLike, header: LandmarkHeader):
+    wants_landmarks = False
+
+    def __init__(self, path: str | os.PathLike, journal):
         self.path = Path(path)
         try:
-            self._j = LandmarkJournal(self.path, header)
+            self._j = journal(self.path)
         except OSError as exc:
             raise RecorderError(f"cannot record {path}: {exc.strerror or exc}") from None
         self.frames = 0
+
+    def write_landmarks(self, frame: LandmarkFrame) -> None:
+        pass
+
+    def write_pose(self, pose: Pose) -> None:
+        pass
+
+    def close(self) -> None:
+        self._j.close()
+
+
+class LandmarkRecorder(_JournalRecorder):
+    wants_landmarks = True
+
+    def __init__(self, path: str | os.PathLike, header: LandmarkHeader):
+        super().__init__(path, lambda p: LandmarkJournal(p, header))
 
     def write_landmarks(self, frame: LandmarkFrame) -> None:
         self._j.write(frame)
         self.frames += 1
 
-    def write_pose(self, pose: Pose) -> None:
-        pass
 
-    def close(self) -> None:
-        self._j.close()
-
-
-class PoseRecorder:
-    wants_landmarks = False
-
+class PoseRecorder(_JournalRecorder):
     def __init__(self, path: str | os.PathLike, header: PoseHeader):
-        self.path = Path(path)
-        try:
-            self._j = PoseJournal(self.path, header)
-        except OSError as exc:
-            raise RecorderError(f"cannot record {path}: {exc.strerror or exc}") from None
-        self.frames = 0
-
-    def write_landmarks(self, frame: LandmarkFrame) -> None:
-        pass
+        super().__init__(path, lambda p: PoseJournal(p, header))
 
     def write_pose(self, pose: Pose) -> None:
         self._j.write(pose)
         self.frames += 1
-
-    def close(self) -> None:
-        self._j.close()
 
 
 def _writer(module: str, name: str, what: str) -> Callable:
