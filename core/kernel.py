@@ -19,6 +19,10 @@ import math
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+
+from core import quat
+
 _NS = {"sqrt": math.sqrt, "atan2": math.atan2, "sin": math.sin, "cos": math.cos, "copysign": math.copysign}
 
 
@@ -42,12 +46,17 @@ class _Tape:
         if hit is not None:
             return hit
         name = self.fresh()
-        if "{}" in fmt:         # explicit indices, so uses can be counted in the template
-            parts = fmt.split("{}")
-            fmt = "".join(p + ("{%d}" % i if i < len(parts) - 1 else "") for i, p in enumerate(parts))
-        self.lines.append(((name,), fmt, args))
+        self.lines.append(((name,), _indexed(fmt), args))
         s = self.memo[key] = Sym(self, name, boolean)
         return s
+
+
+def _indexed(fmt: str) -> str:
+    """``{}`` placeholders numbered, so uses can be counted in the template."""
+    if "{}" not in fmt:
+        return fmt
+    parts = fmt.split("{}")
+    return "".join(p + ("{%d}" % i if i < len(parts) - 1 else "") for i, p in enumerate(parts))
 
 
 def _lit(a) -> str:
@@ -80,6 +89,8 @@ class Sym:
 
     def _sum(self, o, minus: bool):
         """``self + o`` (``self − o`` with ``minus``), zeros and negations folded."""
+        if self.boolean and isinstance(o, Sym) and o.boolean:
+            raise TypeError("adding two traced truth values means 'or' on arrays: convert one with * 1.0")
         if _const(o):
             if o == 0.0 and not self.boolean:
                 return self
@@ -202,10 +213,13 @@ def _minimum(a, b):
     return tape.op("{0} if {0} <= {1} else {1}", (a, b))
 
 
+_WHERE = "{1} if {0} else {2}"
+
+
 def _where(c, a, b):
     if _const(c):
         return a if c else b
-    return c.tape.op("{1} if {0} else {2}", (c, a, b))
+    return c.tape.op(_WHERE, (c, a, b))
 
 
 def _from_matrix(m00, m01, m02, m10, m11, m12, m20, m21, m22):
@@ -213,8 +227,7 @@ def _from_matrix(m00, m01, m02, m10, m11, m12, m20, m21, m22):
     args = (m00, m01, m02, m10, m11, m12, m20, m21, m22)
     tape = _tape_of(*args)
     if tape is None:
-        from core.quat import SCALAR
-        return SCALAR.from_matrix(*args)
+        return quat.SCALAR.from_matrix(*args)
     out = tuple(tape.fresh() for _ in range(5))       # x, y, z, w and a temporary
     code = "\n".join((
         "{o3} = 0.5 * sqrt(max(1.0 + {0} + {4} + {8}, 0.0))",
@@ -250,13 +263,45 @@ TRACE = _TraceOps()
 class Kernel:
     """A compiled trace: call it with the same structure of arguments as the traced function's
     symbolic ones (nested tuples/lists of floats); it returns the same structure of floats (lists
-    where the traced function returned lists, tuples where it returned tuples)."""
+    where the traced function returned lists, tuples where it returned tuples).
 
-    def __init__(self, fn: Callable, source: str, name: str):
+    ``Kernel.array`` runs the same trace on arrays (the batch path): any float argument may be an
+    array, all of one shape, and every step writes into a buffer of that shape kept by the kernel
+    (``ufunc(..., out=)``: no allocation per step, and the buffers stay in cache). Comparisons give
+    boolean masks, ``where`` selects, and a result the trace folded to a constant stays a float.
+    It computes what the ``ARRAY`` evaluation of the formula computes, minus the folded steps and
+    the repeated subexpressions. Its results live in those buffers: they hold until the kernel
+    next runs on arrays of that shape, so copy what must outlive that.
+    """
+
+    def __init__(self, fn: Callable, source: str, array_fn: Callable, array_source: str,
+                 registers: tuple[int, int], name: str):
         self.fn, self.source, self.__name__ = fn, source, name
+        self._array_fn, self.array_source, self._registers = array_fn, array_source, registers
+        self._work: dict[tuple, list] = {}
 
     def __call__(self, *args):
         return self.fn(*args)
+
+    def array(self, *args):
+        shapes: list[tuple] = []
+        _shapes(args, shapes)
+        shape = np.broadcast_shapes(*shapes)
+        work = self._work.get(shape)
+        if work is None:
+            if len(self._work) >= 4:         # a few chunk sizes at most; drop the old ones
+                self._work.clear()
+            nf, nb = self._registers
+            work = self._work[shape] = [np.empty(shape) for _ in range(nf)] + [np.empty(shape, bool) for _ in range(nb)]
+        return self._array_fn(work, *args)
+
+
+def _shapes(value, acc: list) -> None:
+    if isinstance(value, np.ndarray):
+        acc.append(value.shape)
+    elif isinstance(value, (tuple, list)):
+        for v in value:
+            _shapes(v, acc)
 
 
 def _symbols(tape: _Tape, shape, prefix: str) -> Any:
@@ -386,15 +431,15 @@ def _reads(value, text, acc: set) -> None:
             acc.add(value.name)
 
 
-def _render(value, text) -> str:
+def _render(value, text, boolean=lambda e: f"float({e})") -> str:
     if isinstance(value, list):
-        return "[" + ", ".join(_render(v, text) for v in value) + "]"
+        return "[" + ", ".join(_render(v, text, boolean) for v in value) + "]"
     if isinstance(value, tuple):
-        inner = ", ".join(_render(v, text) for v in value)
+        inner = ", ".join(_render(v, text, boolean) for v in value)
         return f"({inner},)" if len(value) == 1 else f"({inner})"
     if isinstance(value, Sym):
         e = text[value.name][0] if value.name in text else "{%s}" % value.name
-        return e if not value.boolean else f"float({e})"
+        return boolean(e) if value.boolean else e
     return _lit(value)
 
 
@@ -405,6 +450,106 @@ def _names(value, acc: set[str]) -> set[str]:
     elif isinstance(value, Sym):
         acc.add(value.name)
     return acc
+
+
+# -- the array flavour -------------------------------------------------------------------------
+
+_UFUNCS = {"{0} + {1}": "add", "{0} - {1}": "subtract", "{0} * {1}": "multiply", "{0} / {1}": "divide",
+           "-{0}": "negative", "{0} < {1}": "less", "{0} > {1}": "greater", "{0} <= {1}": "less_equal",
+           "{0} >= {1}": "greater_equal", "{0} and {1}": "logical_and", "{0} or {1}": "logical_or",
+           "sqrt({0})": "sqrt", "atan2({0}, {1})": "arctan2", "sin({0})": "sin", "cos({0})": "cos",
+           "copysign({0}, {1})": "copysign", "{0} if {0} >= {1} else {1}": "maximum",
+           "{0} if {0} <= {1} else {1}": "minimum"}
+_BOOLEAN = {"less", "greater", "less_equal", "greater_equal", "logical_and", "logical_or"}
+_ARRAY_NS = {name: getattr(np, name) for name in _UFUNCS.values()}
+_ARRAY_NS["copyto"] = np.copyto
+
+
+def _at(v, i):
+    return v[i] if isinstance(v, np.ndarray) else v
+
+
+def _from_matrix_into(x, y, z, w, k, big, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+    """``quat.ARRAY.from_matrix`` into the buffers x, y, z, w (k, big: scratch), the same numbers:
+    the branch for turns beyond 120° is computed on the samples that take it only."""
+    np.add(1.0, m00, out=w)
+    w += m11
+    w += m22
+    np.maximum(w, 0.0, out=w)
+    np.sqrt(w, out=w)
+    w *= 0.5
+    np.maximum(w, 0.5, out=k)
+    np.divide(0.25, k, out=k)
+    np.subtract(m21, m12, out=x)
+    x *= k
+    np.subtract(m02, m20, out=y)
+    y *= k
+    np.subtract(m10, m01, out=z)
+    z *= k
+    np.greater(w, 0.5, out=big)
+    if not big.all():
+        i = np.flatnonzero(~big)
+        a00, a01, a02, a10, a11, a12, a20, a21, a22 = (_at(v, i) for v in (m00, m01, m02, m10, m11, m12, m20, m21, m22))
+        x[i] = 0.5 * np.copysign(np.sqrt(np.maximum(1.0 + a00 - a11 - a22, 0.0)), a21 - a12)
+        y[i] = 0.5 * np.copysign(np.sqrt(np.maximum(1.0 - a00 + a11 - a22, 0.0)), a02 - a20)
+        z[i] = 0.5 * np.copysign(np.sqrt(np.maximum(1.0 - a00 - a11 + a22, 0.0)), a10 - a01)
+
+
+_ARRAY_NS["from_matrix_into"] = _from_matrix_into
+
+
+def _emit_array(lines: list, result) -> tuple[list[str], str, tuple[int, int]]:
+    """The kept ``lines`` as one ufunc call per step, each writing into a register: a buffer
+    from the kernel's workspace, float (``t…``) or boolean (``k…``), reused once its value is
+    dead. Returns the code, the result expression and how many registers of each kind."""
+    last: dict[str, int] = {}
+    for i, (_, _, args) in enumerate(lines):
+        for x in args:
+            if isinstance(x, Sym):
+                last[x.name] = i
+    for name in _names(result, set()):
+        last[name] = len(lines)
+    where: dict[str, str] = {}
+    free: dict[str, list[str]] = {"t": [], "k": []}
+    count = {"t": 0, "k": 0}
+
+    def register(kind: str) -> str:
+        if free[kind]:
+            return free[kind].pop()
+        count[kind] += 1
+        return f"{kind}{count[kind]}"
+
+    def arg(x) -> str:
+        return where.get(x.name, x.name) if isinstance(x, Sym) else _lit(x)
+
+    code: list[str] = []
+    for i, (outs, fmt, args) in enumerate(lines):
+        a = [arg(x) for x in args]
+        if len(outs) > 1:               # the from_matrix block: x, y, z, w and a temporary
+            regs = [register("t") for _ in range(5)] + [register("k")]
+            code.append(f"from_matrix_into({', '.join(regs)}, {', '.join(a)})")
+            for o, r in zip(outs[:4], regs):
+                where[o] = r
+            free["t"].append(regs[4])
+            free["k"].append(regs[5])
+        elif fmt == _WHERE:
+            r = where[outs[0]] = register("t")
+            code.append(f"copyto({r}, {a[2]})")
+            code.append(f"copyto({r}, {a[1]}, where={a[0]})")
+        else:
+            ufunc = _UFUNCS[fmt]
+            r = where[outs[0]] = register("k" if ufunc in _BOOLEAN else "t")
+            code.append(f"{ufunc}({', '.join(a)}, out={r})")
+        for x in {x.name for x in args if isinstance(x, Sym)}:    # freed after the outputs are placed
+            if last.get(x) == i and x in where:
+                r = where.pop(x)
+                free[r[0]].append(r)
+        for o in outs[:4]:
+            if o not in last and o in where:
+                r = where.pop(o)
+                free[r[0]].append(r)
+    final = _bind(_render(result, {}, boolean=lambda e: e), where)
+    return code, final, (count["t"], count["k"])
 
 
 def trace(fn: Callable, shapes: tuple, name: str = "kernel") -> Kernel:
@@ -421,14 +566,21 @@ def trace(fn: Callable, shapes: tuple, name: str = "kernel") -> Kernel:
             keep.append(line)
             need.update(x.name for x in line[2] if isinstance(x, Sym))
     keep.reverse()
-    body, final = _emit(keep, result)
-    lines = [f"def {name}(" + ", ".join(f"a{i}" for i in range(len(shapes))) + "):"]
+    head = [f"def {name}(" + ", ".join(f"a{i}" for i in range(len(shapes))) + "):"]
     for i, s in enumerate(shapes):
-        _unpack(s, f"a{i}", f"a{i}", need, lines)
-    for code in body:
-        lines.extend("    " + ln for ln in code.split("\n"))
-    lines.append(f"    return {final}")
+        _unpack(s, f"a{i}", f"a{i}", need, head)
+    body, final = _emit(keep, result)
+    lines = head + ["    " + ln for code in body for ln in code.split("\n")] + [f"    return {final}"]
     source = "\n".join(lines) + "\n"
     ns = dict(_NS, INF=math.inf)
     exec(compile(source, f"<kernel {name}>", "exec"), ns)
-    return Kernel(ns[name], source, name)
+    code, final, registers = _emit_array(keep, result)
+    names = [f"t{i + 1}" for i in range(registers[0])] + [f"k{i + 1}" for i in range(registers[1])]
+    lines = [head[0].replace("(", "(work, ", 1)]
+    if names:
+        lines.append(f"    {', '.join(names)}{',' if len(names) == 1 else ''} = work")
+    lines += head[1:] + ["    " + ln for ln in code] + [f"    return {final}"]
+    array_source = "\n".join(lines) + "\n"
+    ans = dict(_ARRAY_NS, INF=math.inf)
+    exec(compile(array_source, f"<kernel {name} on arrays>", "exec"), ans)
+    return Kernel(ns[name], source, ans[name], array_source, registers, name)

@@ -96,3 +96,31 @@ def test_solver_kernels_equal_the_formulas_they_trace():
         want = (0.4 * r[0] + 0.1, 0.4 * r[1], 0.4 * r[2] - 0.2)
         d = sum(a * b for a, b in zip(want, u))
         _close(K.carry_roll(pu, u, n, 0.4, (0.1, 0.0, -0.2)), [w - d * x for w, x in zip(want, u)], 1e-15)
+
+
+def test_array_kernel_equals_the_array_formula():
+    # The same trace on arrays: each step into a kept buffer, both from_matrix branches (the rare
+    # one on its samples only), where/maximum/minimum, boolean results, folded constants.
+    rng = np.random.default_rng(3)
+    R = _frame(tuple(rng.normal(size=3)), tuple(rng.normal(size=3)), quat.SCALAR)
+
+    def f(a, b, m):
+        q = _basis(a, b, R, m)
+        big = (a[0] > 0.0) & (b[1] < 0.5)
+        return q, m.where(big, a[2] * 2.0, b[0]), m.maximum(a[1], 0.25) * m.minimum(b[2], -0.5), big, a[0] * 0.0
+
+    k = trace(lambda a, b: f(a, b, TRACE), (3, 3))
+    n = 500
+    angles = rng.uniform(0.0, 3.1, n)           # about half beyond 120°: both branches
+    axes = rng.normal(size=(n, 3))
+    q = quat.from_axis_angle(axes / np.linalg.norm(axes, axis=1, keepdims=True), angles)
+    M = quat.to_matrix(q) @ np.array(R).reshape(3, 3).T
+    a, b = tuple((M[:, :, 0] * 1.3).T), tuple((M[:, :, 1] * 0.7 + M[:, :, 0] * 0.2).T)
+    for _ in range(2):                          # the second call reuses the buffers
+        got, want = k.array(a, b), f(a, b, quat.ARRAY)
+        _close(got[0], want[0], 1e-15)
+        _close(got[1:3], want[1:3], 0.0)
+        assert got[3].dtype == bool and np.array_equal(got[3], want[3])
+        assert got[4] == 0.0
+    assert min(np.abs(np.array(got[0]).T - q).max(), np.abs(np.array(got[0]).T + q).max()) < 1e-9
+    assert "from_matrix_into" in k.array_source and " + " not in k.array_source
