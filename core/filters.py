@@ -10,54 +10,115 @@ import math
 import numpy as np
 
 _BLOCK = 16
+_TINY = 1e-150
 
 
-def linear_recurrence(a: np.ndarray, b: np.ndarray, y0: np.ndarray) -> np.ndarray:
+def linear_recurrence(a: np.ndarray, b: np.ndarray, y0: np.ndarray, overwrite_b: bool = False) -> np.ndarray:
     """``y_t = a_t · y_{t−1} + b_t`` for t = 0…N−1 along axis 0, from ``y_{−1} = y0``.
 
     ``a`` broadcasts against ``b`` (e.g. ``(N, 1)`` against ``(N, E)``), real or complex. The
     sequence is cut into blocks of 16 samples; all blocks step together from a zero start (16
     array operations across blocks, not N), are chained by a log-depth doubling scan over the
     block ends, and each block then adds its start value carried by its running product of ``a``.
-    Only products and sums: no division, so nothing overflows.
+    Only products and sums: no division, so nothing overflows. With ``overwrite_b`` the result
+    may be written into ``b`` (then returned).
+
+    The blocks are held sample-in-block first, ``(16, blocks, ...)``, so that each step is one
+    contiguous pass (a strided step costs several times a copy into this layout and back).
     """
     n = b.shape[0]
     shape = np.broadcast_shapes(a.shape[1:], b.shape[1:], np.shape(y0))
     dtype = np.result_type(a, b, y0)
     if n == 0:
         return np.empty((0,) + shape, dtype)
-    a = np.broadcast_to(a, (n,) + a.shape[1:])
     m = -(-n // _BLOCK)
-    pad = m * _BLOCK - n
-    if pad:
-        a = np.concatenate((a, np.ones((pad,) + a.shape[1:], dtype=a.dtype)))
-        b = np.concatenate((b, np.zeros((pad,) + b.shape[1:], dtype=b.dtype)))
-    a = a.reshape((m, _BLOCK) + a.shape[1:])
-    b = b.reshape((m, _BLOCK) + b.shape[1:])
-    y = np.empty((m, _BLOCK) + shape, dtype)
-    P = np.empty(a.shape, dtype)
-    y[:, 0] = b[:, 0]
-    P[:, 0] = a[:, 0]
-    for j in range(1, _BLOCK):
-        np.multiply(a[:, j], y[:, j - 1], out=y[:, j])
-        y[:, j] += b[:, j]
-        np.multiply(P[:, j - 1], a[:, j], out=P[:, j])
-    A = np.broadcast_to(P[:, -1], (m,) + np.broadcast_shapes(P.shape[2:], shape)).copy()
-    B = y[:, -1].copy()
-    s = 1
+    at = _blocks(np.broadcast_to(a, (n,) + a.shape[1:]), m, 1.0)
+    y = _blocks(np.broadcast_to(b, (n,) + shape), m, 0.0, dtype)
+    if at.shape[2:] == (1,) * (at.ndim - 2) and dtype.kind == "f":
+        _shared_steps(at.reshape(_BLOCK, m), y, y0)
+    else:
+        _steps(at, y, y0)
+    out = b if overwrite_b and b.shape[1:] == shape and b.dtype == dtype else np.empty((n,) + shape, dtype)
+    _unblock(y, out)
+    return out
+
+
+def _blocks(x: np.ndarray, m: int, fill: float, dtype=None) -> np.ndarray:
+    """``x (n, ...)`` as ``(16, m, ...)``: ``[j, i]`` is sample ``16 i + j``; ``fill`` past n."""
+    n = x.shape[0]
+    out = np.empty((_BLOCK, m) + x.shape[1:], dtype or x.dtype)
+    full = n // _BLOCK
+    np.copyto(out[:, :full].swapaxes(0, 1), x[:full * _BLOCK].reshape((full, _BLOCK) + x.shape[1:]))
+    if full < m:
+        rest = n - full * _BLOCK
+        out[:rest, full] = x[full * _BLOCK:]
+        out[rest:, full] = fill
+    return out
+
+
+def _unblock(y: np.ndarray, out: np.ndarray) -> None:
+    """:func:`_blocks` undone, into ``out (n, ...)``."""
+    n = out.shape[0]
+    full = n // _BLOCK
+    np.copyto(out[:full * _BLOCK].reshape((full, _BLOCK) + out.shape[1:]), y[:, :full].swapaxes(0, 1))
+    if full < y.shape[1]:
+        out[full * _BLOCK:] = y[:n - full * _BLOCK, full]
+
+
+def _scan(A: np.ndarray, B: np.ndarray, y0) -> np.ndarray:
+    """Block starts from each block's product of ``a`` (A) and its end from a zero start (B), by a
+    log-depth doubling scan (A and B are overwritten)."""
+    s, m = 1, B.shape[0]
     while s < m:
         B[s:] += A[s:] * B[:-s]
         A[s:] = A[s:] * A[:-s]
+        # Products of many factors < 1 reach the subnormal range, where arithmetic is ~100×
+        # slower; what they would carry is below 1e-150 of the start, so they become 0.
+        tiny = np.abs(A[s:]) < _TINY
+        if tiny.any():
+            A[s:][tiny] = 0.0
         s *= 2
-    starts = np.empty((m,) + shape, dtype)
+    starts = np.empty(B.shape, B.dtype)
     starts[0] = y0
-    starts[1:] = A[:-1] * y0 + B[:-1]              # y at the end of each earlier block
+    np.multiply(A[:-1], y0, out=starts[1:])
+    starts[1:] += B[:-1]                           # y at the end of each earlier block
+    return starts
+
+
+def _steps(a: np.ndarray, y: np.ndarray, y0) -> None:
+    """The general case, in place on ``y (16, m, ...)`` holding b."""
+    P = np.empty(a.shape, y.dtype)
+    P[0] = a[0]
+    tmp = np.empty(y.shape[1:], y.dtype)
+    for j in range(1, _BLOCK):
+        np.multiply(a[j], y[j - 1], out=tmp)
+        y[j] += tmp
+        np.multiply(P[j - 1], a[j], out=P[j])
+    A = np.broadcast_to(P[-1], y.shape[1:]).copy()
+    starts = _scan(A, y[-1].copy(), y0)
     if P.shape == y.shape:
-        P *= starts[:, None]                       # in place: no block-sized temporary
+        P *= starts                                # in place: no block-sized temporary
         y += P
     else:
-        y += P * starts[:, None]
-    return y.reshape((m * _BLOCK,) + shape)[:n]
+        y += P * starts
+
+
+def _shared_steps(a: np.ndarray, y: np.ndarray, y0) -> None:
+    """One real factor per sample, ``a (16, m)``: each block's end from a zero start is then a
+    weighted sum of its b, so after the scan a single pass from the true starts gives y (in
+    place on ``y (16, m, ...)`` holding b), with no correction pass."""
+    ex = (slice(None),) * 2 + (None,) * (y.ndim - 2)
+    rev = np.cumprod(a[::-1], axis=0)[::-1]       # a_j · … · a_15 in each block
+    w = np.ones(a.shape)
+    w[:-1] = rev[1:]                               # b_j's weight in its block's end
+    B = (y * w[ex]).sum(axis=0)
+    A = rev[0][ex[1:]].copy()
+    tmp = _scan(A, B, y0)                          # the block starts, then each step's carry
+    tmp *= a[0][ex[1:]]
+    y[0] += tmp
+    for j in range(1, _BLOCK):
+        np.multiply(a[j][ex[1:]], y[j - 1], out=tmp)
+        y[j] += tmp
 
 
 class OneEuroFilter:
@@ -112,27 +173,29 @@ class OneEuroFilter:
         self._t, self._x, self._y, self._dx = t, x, y, dx
         return y
 
-    def run(self, t: np.ndarray, x: np.ndarray) -> np.ndarray:
+    def run(self, t: np.ndarray, x: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """Filter a whole sequence ``x (N, ...)`` at times ``t (N,)``, continuing from the state;
-        the same numbers as calling the filter sample by sample."""
+        the same numbers as calling the filter sample by sample. ``out``: where to write them
+        (any layout; by default a new array like ``x``)."""
         x = np.asarray(x, dtype=np.float64)
         t = np.asarray(t, dtype=np.float64)
-        out = np.empty_like(x)
+        if out is None:
+            out = np.empty_like(x)
         if len(t) == 0:
             return out
         if self._t is None or self._x is None or self._x.shape != x.shape[1:]:
             self._start(float(t[0]), x[0])
             out[0] = x[0]
-            out[1:] = self.run(t[1:], x[1:])
+            self.run(t[1:], x[1:], out[1:])
             return out
         # Only samples later than every earlier one count; the others repeat the last output.
         before = np.maximum.accumulate(np.concatenate(([self._t], t[:-1])))
         ok = t > before
         if ok.all():
-            return self._run(t, x)
+            return self._run(t, x, out)
         take = np.flatnonzero(ok)
         y_before = self._y
-        y = self._run(t[take], x[take]) if len(take) else np.empty((0,) + x.shape[1:])
+        y = self._run(t[take], x[take], np.empty((len(take),) + x.shape[1:]))
         # Forward-fill: each sample shows the output of the last sample taken at or before it.
         pos = np.searchsorted(take, np.arange(len(t)), side="right") - 1
         have = pos >= 0
@@ -140,23 +203,45 @@ class OneEuroFilter:
         out[~have] = y_before
         return out
 
-    def _run(self, t: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """``run`` on samples that all move time forward."""
-        ex = (slice(None),) + (None,) * (x.ndim - 1)
-        dt = np.diff(t, prepend=self._t)
+    def _run(self, t: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """``run`` on samples that all move time forward, into ``y``, held in recurrence blocks
+        ``(16, m, ...)`` from the start (see :func:`linear_recurrence`): one copy in, one out."""
+        n = len(t)
+        if n == 0:
+            return y
+        m = -(-n // _BLOCK)
+        ex = (slice(None),) * 2 + (None,) * (x.ndim - 1)
+        tb = _blocks(t, m, 0.0)
+        pad = m * _BLOCK - n                                  # past the end: any later times
+        tb[_BLOCK - pad:, m - 1] = t[-1] + np.arange(1.0, pad + 1.0)
+        xb = _blocks(x, m, 0.0)
+        dt = _step_back(tb, self._t)
         g = 2.0 * np.pi * dt
         k = g * self.d_cutoff
         k /= 1.0 + k
-        d = np.diff(x, axis=0, prepend=self._x[None])
+        d = _step_back(xb, self._x)
         d *= (k / dt)[ex]
-        dx = linear_recurrence((1.0 - k)[ex], d, self._dx)
-        gc = np.abs(dx)
-        gc *= (g * self.beta)[ex]
-        gc += (g * self.min_cutoff)[ex]
-        keep = gc + 1.0
-        np.reciprocal(keep, out=keep)       # 1 − a, with a = gc / (1 + gc) the new value's weight
-        gc *= keep
-        gc *= x
-        y = linear_recurrence(keep, gc, self._y)
-        self._t, self._x, self._y, self._dx = float(t[-1]), x[-1].copy(), y[-1].copy(), dx[-1].copy()
+        _shared_steps(1.0 - k, d, self._dx)                   # the speeds, in place
+        last = ((n - 1) % _BLOCK, m - 1)
+        self._dx = d[last].copy()
+        # 1 − a, with a = gc / (1 + gc) the new value's weight, gc = 2π·dt·(min_cutoff + beta·|dx|);
+        # in place over the speeds (no longer needed).
+        keep = np.abs(d, out=d)
+        keep *= (g * self.beta)[ex]
+        keep += (1.0 + g * self.min_cutoff)[ex]
+        np.reciprocal(keep, out=keep)
+        b = np.subtract(1.0, keep)
+        b *= xb
+        _steps(keep, b, self._y)                              # the outputs, in place
+        _unblock(b, y)
+        self._t, self._x, self._y = float(t[-1]), x[-1].copy(), y[-1].copy()
         return y
+
+
+def _step_back(xb: np.ndarray, before) -> np.ndarray:
+    """Blocked samples minus the sample before each (``before`` for the first)."""
+    d = np.empty_like(xb)
+    np.subtract(xb[1:], xb[:-1], out=d[1:])
+    np.subtract(xb[0, 1:], xb[-1, :-1], out=d[0, 1:])
+    d[0, 0] = xb[0, 0] - before
+    return d
