@@ -51,7 +51,7 @@ SCALAR, ARRAY = quat.SCALAR, quat.ARRAY
 
 #: Frames per pass of the batch path: large enough to amortise each array call, small enough for
 #: the working set to stay in cache.
-BATCH_CHUNK = 2048
+BATCH_CHUNK = 4096
 FILTER_CHUNK = 1024     # the One Euro filter touches every landmark coordinate: smaller passes stay in cache
 
 
@@ -199,6 +199,10 @@ def _perp(v, u):
     return (v[0] - d * u[0], v[1] - d * u[1], v[2] - d * u[2])
 
 
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
 def _carried_roll(pu, u, roll, carry, b, m):
     """A limb's roll reference for this frame (⊥ unit ``u``): the last one carried along the
     bone's swing from ``pu``, weighted by ``carry``, plus the hinge plane's (and foot's) pull ``b``.
@@ -332,6 +336,7 @@ class _Rig:
         # (``core.frames``), applied to the landmark vectors: ``M`` does weights and signs in one.
         self.sign3 = np.array([-1.0 if cfg.mirror else 1.0, -1.0, -1.0])
         self.M = np.kron(self.W, np.diag(self.sign3))                  # (78, 3E)
+        self.W_axes = [self.W * sg for sg in self.sign3]
         self.rest_x = (skel.markers[perm][self.used] * self.sign3).ravel()   # what the weights see at rest
         self._cols: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         m = ARRAY
@@ -417,11 +422,15 @@ class _Rig:
             cols = self._cols[C] = ((self.used[:, None] * C + np.arange(3)).ravel(), self.used * C + 3)
         return cols
 
+    def visibility_columns(self, C: int) -> np.ndarray:
+        """Flat indices of all 33 visibilities in a ``(33, C)`` row block."""
+        return np.arange(L.COUNT) * C + 3
+
     def inputs(self, rows: np.ndarray) -> np.ndarray:
         """``(..., 33, C)`` MediaPipe rows → ``(..., 3E)`` flat solver input (used landmarks,
         MediaPipe axes)."""
         C = rows.shape[-1]
-        return rows.reshape(rows.shape[:-2] + (L.COUNT * C,))[..., self.columns(C)[0]]
+        return np.take(rows.reshape(rows.shape[:-2] + (L.COUNT * C,)), self.columns(C)[0], axis=-1)
 
 
 class _LiveKernels:
@@ -483,9 +492,23 @@ class _LiveKernels:
         def ground(foot_y, foot_ok, legs, legs_ok, q_hips):
             return _hips_height(foot_y, foot_ok, legs, legs_ok, q_hips, rig, T)
 
+        # The batch path's roll frames and recurrence terms (see Solver._solve_chunk).
+        def plane(u):
+            ux, uy, uz = u
+            ex = ((ux < 0.9) & (ux > -0.9)) * 1.0
+            ey = 1.0 - ex
+            p, _ = _unit_len((-uz * ey, uz * ex, ux * ey - uy * ex), T)
+            return p, (uy * p[2] - uz * p[1], uz * p[0] - ux * p[2], ux * p[1] - uy * p[0])
+
+        def roll_terms(pu, u, pp, p, q, carry, b):
+            tp = _transport(pu, u, pp, T)
+            return (carry * _dot(tp, p), carry * _dot(tp, q), _dot(b, p), _dot(b, q), _dot(pu, u) < _REVERSED)
+
         self.bases = trace(bases, (42,), "bases")
         self.carry_roll = trace(carry_roll, (3, 3, 3, None, 3), "carry_roll")
         self.ground = trace(ground, (4, 4, 2, 2, 4), "ground")
+        self.plane = trace(plane, (3,), "plane")
+        self.roll_terms = trace(roll_terms, (3, 3, 3, 3, 3, None, 3), "roll_terms")
         self.steady = trace(steady, (78, (3,) * 4, (3,) * 4), "steady")
         self.pre, self.post = [], []
         for k, c in enumerate(rig.limbs):
@@ -690,25 +713,41 @@ class Solver:
         rows = np.asarray(rows, dtype=np.float64)
         n = len(t)
         tracked = np.ones(n, dtype=bool) if tracked is None else np.asarray(tracked, dtype=bool).copy()
-        X = self._rig.inputs(rows)                                    # (N, 3E)
-        tracked &= np.isfinite(X).all(axis=1)
+        rig = self._rig
+        X = rig.inputs(rows)                                          # (N, 3E)
+        # x·x is finite unless an entry is not (or absurdly large: then ask exactly).
+        finite = np.isfinite(np.einsum("ij,ij->i", X, X))
+        if not finite.all():
+            finite |= np.isfinite(X).all(axis=1)
+        tracked &= finite
+        C = rows.shape[-1]
+        seen = np.take(rows.reshape(n, L.COUNT * C), rig.visibility_columns(C), axis=1) >= self.config.visibility_threshold
+        seen &= tracked[:, None]                                      # (N, 33)
+        # The chunks read the inputs coordinate by coordinate: (3E, N) rows, seen as (N, 3E).
+        XT = np.empty((X.shape[1], n))
         if self._state.filt is not None:
             tk = np.flatnonzero(tracked)
             for s in range(0, len(tk), FILTER_CHUNK):
                 part = tk[s:s + FILTER_CHUNK]
-                X[part] = self._state.filt.run(t[part], X[part])
+                if part[-1] - part[0] == len(part) - 1:     # a run of tracked frames: slices, no gather
+                    part = slice(part[0], part[-1] + 1)
+                    self._state.filt.run(t[part], X[part], XT.T[part])
+                else:
+                    XT.T[part] = self._state.filt.run(t[part], X[part])
+        else:
+            XT.T[...] = X
         local = np.empty((n, self._rig.B, 4))
         hips = np.empty((n, 3))
         for s in range(0, n, BATCH_CHUNK):
             e = min(s + BATCH_CHUNK, n)
-            local[s:e], hips[s:e] = self._solve_chunk(t[s:e], X[s:e], rows[s:e, :, 3], tracked[s:e])
+            local[s:e], hips[s:e] = self._solve_chunk(t[s:e], XT.T[s:e], seen[s:e], tracked[s:e])
         return local, hips, tracked
 
-    def _solve_chunk(self, t: np.ndarray, X: np.ndarray, vis: np.ndarray, tracked: np.ndarray):
-        """Frames ``t (n,)`` with filtered inputs ``X (n, 3E)``, visibility ``(n, 33)``."""
+    def _solve_chunk(self, t: np.ndarray, X: np.ndarray, seen: np.ndarray, tracked: np.ndarray):
+        """Frames ``t (n,)`` with filtered inputs ``X (n, 3E)`` and which landmarks are seen
+        ``(n, 33)``."""
         rig, cfg, st, m = self._rig, self.config, self._state, ARRAY
         n, B = len(t), rig.B
-        seen = (vis >= cfg.visibility_threshold) & tracked[:, None]   # (n, 33)
         tk = np.flatnonzero(tracked)
         # Frames without a person see the last tracked input (or the rest pose).
         last = _last_seen(tracked)
@@ -717,13 +756,14 @@ class Solver:
             X[last >= 0] = X[last[last >= 0]]
         if len(tk):
             st.last_x = X[tk[-1]].copy()
-        E = len(rig.used)
-        V = (rig.W @ X.reshape(n, E, 3).transpose(1, 2, 0).reshape(E, 3 * n)).reshape(-1, 3, n).transpose(1, 0, 2)  # (3, 26, n)
-        V *= rig.sign3[:, None, None]                                 # MediaPipe → VRM1 axes
-
-        qw = _basis(V[:, 0:7], V[:, 7:14], rig.basis_Ra, m)                    # 4 × (7, n)
-        q_hips, q_top, q_head = (tuple(c[i] for c in qw) for i in range(3))
-        share, neck, head = _torso(q_hips, q_top, q_head, rig.torso_exp, m)
+        K = self._kernels
+        # The 26 vectors' components in VRM1 axes, x, y, z of each in turn (as rig.M makes them):
+        # one product per axis, of the signed weights and that coordinate of every landmark.
+        XT = X.T
+        V3 = [np.dot(Wc, XT[c::3]) for c, Wc in enumerate(rig.W_axes)]
+        V = [V3[c][k] for k in range(len(rig.W)) for c in range(3)]
+        qw, (share, neck, head) = K.bases.array(V[:42])
+        q_hips = qw[0]
         out = np.zeros((B, 4, n))
         out[:, 3] = 1.0
 
@@ -731,33 +771,34 @@ class Solver:
             for j in range(4):
                 out[i, j] = q[j]
 
-        put(0, q_hips)
-        for i in rig.torso:
-            put(i, share)
-        if rig.neck is not None:
-            put(rig.neck, neck)
-        put(rig.head, head)
+        for i, q in enumerate(rig.trunk_pose(q_hips, share, neck, head)):
+            if q is not rig.identity[i]:
+                put(i, q)
 
-        # Limbs, all four at once: (4, n) components.
+        # Limbs: each through its kernels, the roll recurrence for all four at once ((4, n) arrays).
         c = rig.limbs_a
-        parent = tuple(q[[1, 1, 0, 0]] for q in qw)
-        end = tuple(q[3:7] for q in qw)
+        parents = [qw[1], qw[1], qw[0], qw[0]]
+        parent = tuple(np.stack([p_[j] for p_ in parents]) for j in range(4))
+        end = tuple(np.stack([q[j] for q in qw[3:7]]) for j in range(4))
         sT = seen.T
         va, vb, vc = rig.limb_vis.T
         valid = sT[va] & sT[vb]
         plane_ok = valid & sT[vc]
-        U = tuple(V[:, 14:18])
         if st.prev_u is not None:
             start = np.array(st.prev_u).T                               # (3, 4)
         else:
             start = np.array(quat.rotate_parts(tuple(q[:, 0:1] for q in parent), c.u0))[..., 0]
-        if not valid.all():     # hold the last seen direction (the transport is then identity)
-            idx = _last_seen(valid)
-            have = idx >= 0
-            i4 = np.arange(4)[:, None]
-            U = tuple(np.where(have, uc[i4, np.maximum(idx, 0)], s0[:, None]) for uc, s0 in zip(U, start))
-        body_ref = quat.rotate_parts(parent, c.ref)
-        u, f, length, nrm, w = _limb_pre(U, V[:, 18:22], body_ref, plane_ok * 1.0, c, m)
+        pre = []
+        for k in range(4):
+            U = V[42 + 3 * k:45 + 3 * k]
+            if not valid[k].all():     # hold the last seen direction (the transport is then identity)
+                idx = _last_seen(valid[k])
+                U = np.where(idx >= 0, np.array(U)[:, np.maximum(idx, 0)], start[:, k:k + 1])
+            # (In the kernel's buffers: read in this chunk only.)
+            pre.append(K.pre[k].array(tuple(U), tuple(V[54 + 3 * k:57 + 3 * k]), parents[k], plane_ok[k] * 1.0))
+        u, f, nrm = (tuple(np.stack([p_[i][j] for p_ in pre]) for j in range(3)) for i in (0, 1, 3))
+        length = [p_[2] for p_ in pre]
+        w = np.stack([p_[4] for p_ in pre])
         pu = start if st.prev_u is not None else np.array([uc[:, 0] for uc in u])
         fv = rig.foot_vis
         foot = plane_ok[2:] & sT[fv[[0, 2]]] & sT[fv[[1, 3]]]
@@ -770,25 +811,19 @@ class Solver:
         # r_t = carry·T_t r_{t−1} + b_t then becomes z_t = carry·e^{iφ_t} z_{t−1} + b_t, solved in
         # closed form. Any p ⊥ u will do: T_t p_{t−1} in frame t's (p, q) gives e^{iφ_t}.
         u1 = tuple(np.concatenate((p0[:, None], uc), axis=1) for p0, uc in zip(pu, u))   # (4, n+1)
-        ex = (np.abs(u1[0]) < 0.9) * 1.0
-        ey = 1.0 - ex
-        p, _ = _unit_len((-u1[2] * ey, u1[2] * ex, u1[0] * ey - u1[1] * ex), m)
-        q = (u1[1] * p[2] - u1[2] * p[1], u1[2] * p[0] - u1[0] * p[2], u1[0] * p[1] - u1[1] * p[0])
-        tp = _transport(tuple(x[:, :-1] for x in u1), u, tuple(x[:, :-1] for x in p), m)
+        p, q = K.plane.array(u1)
         p1, q1 = tuple(x[:, 1:] for x in p), tuple(x[:, 1:] for x in q)
-
-        def dot(a_, b_):
-            return a_[0] * b_[0] + a_[1] * b_[1] + a_[2] * b_[2]
-
+        ar, ai, br, bi, rev = K.roll_terms.array(tuple(x[:, :-1] for x in u1), u, tuple(x[:, :-1] for x in p),
+                                                 p1, q1, carry, b)
+        dot = _dot
         if st.roll is not None:
             r0 = np.array(st.roll).T
         else:
             r0 = np.array(_rest_roll(tuple(x[:, :1] for x in parent), tuple(x[:, :1] for x in u), c, m))[..., 0]
         p0, q0 = tuple(x[:, 0] for x in p), tuple(x[:, 0] for x in q)
         z0 = dot(r0, p0) + 1j * dot(r0, q0)
-        a = carry * (dot(tp, p1) + 1j * dot(tp, q1))
-        bz = dot(b, p1) + 1j * dot(b, q1)
-        rev = dot(tuple(x[:, :-1] for x in u1), u) < _REVERSED
+        a = ar + 1j * ai
+        bz = br + 1j * bi
         if rev.any():       # a bone that reversed restarts from its rest roll (as on the live path)
             rr = _rest_roll(parent, u, c, m)
             bz = np.where(rev, bz + carry * (dot(rr, p1) + 1j * dot(rr, q1)), bz)
@@ -801,22 +836,19 @@ class Solver:
         weak = zr * zr + zi * zi < 1e-12
         if weak.any():
             r = tuple(np.where(weak, fb, rc) for fb, rc in zip(_rest_roll(parent, u, c, m), r))
-        up, low, endr = _limb_post(u, r, f, parent, end, c, m)
-        tw, swing = quat.twist_parts(tuple(x[:2] for x in endr), rig.arms_f0, m)
-        low_arms = quat.mul_parts(tuple(x[:2] for x in low), tw)
-        ub, lb, eb = (list(x) for x in zip(*rig.limb_bones))
-        put(ub, up)
-        put(lb[:2], low_arms)
-        put(lb[2:], tuple(x[2:] for x in low))
-        put(eb[:2], swing)
-        put(eb[2:], tuple(x[2:] for x in endr))
+        for k in range(4):
+            bones = K.post[k].array(tuple(x[k] for x in u), tuple(x[k] for x in r), tuple(x[k] for x in f),
+                                    parents[k], qw[3 + k])
+            for i, q in zip(rig.limb_bones[k], bones):
+                put(i, q)
 
         # Low visibility: hold the last good local rotation, then ease to rest.
-        good = ((~seen) @ rig.gate == 0).T                             # (B, n)
+        all_seen = seen.all()
+        good = None if all_seen else (np.dot(~seen, rig.gate) == 0).T     # (B, n)
         if st.last_good is None:
             st.last_good, st.t_good = list(rig.identity), [-math.inf] * B
         hold, ease = cfg.hold_seconds, cfg.hold_seconds + cfg.ease_seconds
-        if not good.all():
+        if good is not None and not good.all():
             idx = _last_seen(good)
             have = idx >= 0
             i0 = np.maximum(idx, 0)
@@ -834,17 +866,19 @@ class Solver:
             st.t_good = [float(t[-1])] * B
         # Sign continuity: each flip changes the sign of everything after it.
         flips = np.empty((B, n), dtype=bool)
-        flips[:, 1:] = (out[:, :, 1:] * out[:, :, :-1]).sum(1) < 0.0
+        np.less(np.einsum("bjn,bjn->bn", out[:, :, 1:], out[:, :, :-1]), 0.0, out=flips[:, 1:])
         flips[:, 0] = (out[:, :, 0] * st.prev_out).sum(1) < 0.0 if st.prev_out is not None else False
-        out *= (1.0 - 2.0 * (np.cumsum(flips, axis=1) & 1))[:, None, :]
+        turned = np.flatnonzero(flips.any(axis=1))      # bones whose sign changes somewhere (few)
+        if len(turned):
+            out[turned] *= (1.0 - 2.0 * (np.cumsum(flips[turned], axis=1) & 1))[:, None, :]
         st.prev_out = out[:, :, -1].copy()
 
         hips = np.empty((n, 3))
         hips[:] = rig.rest_hips
         if cfg.grounding:
             ok = plane_ok[2:] * 1.0
-            y, have = _hips_height(tuple(V[1, 22:26]), tuple(sT[fv]), (length[2], length[3]),
-                                   (ok[0], ok[1]), q_hips, rig, m)
+            y, have = K.ground.array(tuple(V[3 * 22 + 1:3 * 26:3]), tuple(sT[fv]), (length[2], length[3]),
+                                     (ok[0], ok[1]), q_hips)
             idx = _last_seen(have)
             seen_y = idx >= 0
             y_held = np.where(seen_y, y[np.maximum(idx, 0)], st.hips_y)
