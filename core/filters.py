@@ -204,13 +204,20 @@ class OneEuroFilter:
         return out
 
     def _run(self, t: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """``run`` on samples that all move time forward, into ``y``, held in recurrence blocks
-        ``(16, m, ...)`` from the start (see :func:`linear_recurrence`): one copy in, one out."""
+        """``run`` on samples that all move time forward, into ``y``.
+
+        Both recurrences in one pass over recurrence blocks ``(16, m, ...)`` (see
+        :func:`linear_recurrence`), held so from the start (one copy in, one out). The speed's
+        factor is one per sample, so its block starts come first from weighted sums; then each
+        step takes the true speed, the weight of the old output and the output from a zero block
+        start, and the output's block starts are added at the end. The speed is carried scaled by
+        ``s = 2π·dt·beta``, which saves a pass: the old output's weight is then
+        ``1 / (1 + |s·dx| + 2π·dt·min_cutoff)``.
+        """
         n = len(t)
         if n == 0:
             return y
         m = -(-n // _BLOCK)
-        ex = (slice(None),) * 2 + (None,) * (x.ndim - 1)
         tb = _blocks(t, m, 0.0)
         pad = m * _BLOCK - n                                  # past the end: any later times
         tb[_BLOCK - pad:, m - 1] = t[-1] + np.arange(1.0, pad + 1.0)
@@ -219,23 +226,51 @@ class OneEuroFilter:
         g = 2.0 * np.pi * dt
         k = g * self.d_cutoff
         k /= 1.0 + k
+        sc = g * self.beta
+        a = (1.0 - k) * sc / _previous(sc, 1.0)               # (1 − k)·s_t / s_{t−1}; the state is unscaled
         d = _step_back(xb, self._x)
-        d *= (k / dt)[ex]
-        _shared_steps(1.0 - k, d, self._dx)                   # the speeds, in place
+        d *= (k * sc / dt)[:, :, None]
+        rev = np.cumprod(a[::-1], axis=0)[::-1]              # a_j · … · a_15 in each block
+        w = np.ones(a.shape)
+        w[:-1] = rev[1:]                                      # step j's weight in its block's end
+        dx = _scan(rev[0][:, None].copy(), np.einsum("ji,jie->ie", w, d), self._dx)
+        gm = 1.0 + g * self.min_cutoff
+        yb = np.empty_like(xb)
+        P = np.empty_like(xb)             # the old output's weight, then its running product
+        tmp = np.empty(xb.shape[1:])
+        for j in range(_BLOCK):
+            dj, kj, yj, xj = d[j], P[j], yb[j], xb[j]
+            np.multiply(a[j][:, None], dx, out=tmp)
+            dj += tmp                                         # the (scaled) speed
+            dx = dj
+            np.abs(dj, out=kj)
+            kj += gm[j][:, None]
+            np.reciprocal(kj, out=kj)
+            if j:                                             # y = x + weight·(y' − x)
+                np.subtract(yb[j - 1], xj, out=yj)
+                yj *= kj
+                yj += xj
+                kj *= P[j - 1]
+            else:
+                np.multiply(kj, xj, out=yj)
+                np.subtract(xj, yj, out=yj)
         last = ((n - 1) % _BLOCK, m - 1)
-        self._dx = d[last].copy()
-        # 1 − a, with a = gc / (1 + gc) the new value's weight, gc = 2π·dt·(min_cutoff + beta·|dx|);
-        # in place over the speeds (no longer needed).
-        keep = np.abs(d, out=d)
-        keep *= (g * self.beta)[ex]
-        keep += (1.0 + g * self.min_cutoff)[ex]
-        np.reciprocal(keep, out=keep)
-        b = np.subtract(1.0, keep)
-        b *= xb
-        _steps(keep, b, self._y)                              # the outputs, in place
-        _unblock(b, y)
+        self._dx = d[last] / sc[last]
+        starts = _scan(P[-1].copy(), yb[-1].copy(), self._y)
+        P *= starts
+        yb += P
+        _unblock(yb, y)
         self._t, self._x, self._y = float(t[-1]), x[-1].copy(), y[-1].copy()
         return y
+
+
+def _previous(xb: np.ndarray, before) -> np.ndarray:
+    """The sample before each of blocked samples (``before`` for the first)."""
+    p = np.empty_like(xb)
+    p[1:] = xb[:-1]
+    p[0, 1:] = xb[-1, :-1]
+    p[0, 0] = before
+    return p
 
 
 def _step_back(xb: np.ndarray, before) -> np.ndarray:

@@ -52,7 +52,7 @@ SCALAR, ARRAY = quat.SCALAR, quat.ARRAY
 #: Frames per pass of the batch path: large enough to amortise each array call, small enough for
 #: the working set to stay in cache.
 BATCH_CHUNK = 4096
-FILTER_CHUNK = 1024     # the One Euro filter touches every landmark coordinate: smaller passes stay in cache
+FILTER_CHUNK = 2048     # the One Euro filter touches every landmark coordinate: smaller passes stay in cache
 
 
 @dataclass
@@ -290,6 +290,12 @@ def _torso(q_hips, q_top, q_head, exps, m):
             quat.power_parts(head, exps[2], m))
 
 
+def _even_step(n: int, most: int) -> int:
+    """Pass length for n frames in passes of at most ``most``, all about equal (no short tail
+    pass, and one set of kernel buffers)."""
+    return -(-n // -(-n // most)) if n else most
+
+
 def _last_seen(mask: np.ndarray) -> np.ndarray:
     """For each sample along the last axis, the index of the latest ``True`` at or before it
     (−1 before the first)."""
@@ -338,12 +344,11 @@ class _Rig:
         self.M = np.kron(self.W, np.diag(self.sign3))                  # (78, 3E)
         self.W_axes = [self.W * sg for sg in self.sign3]
         self.rest_x = (skel.markers[perm][self.used] * self.sign3).ravel()   # what the weights see at rest
-        self._cols: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._cols: dict = {}
         m = ARRAY
         vec = _WEIGHTS @ skel.markers                             # (26, 3) rest vectors
         rest9 = np.stack(_frame(tuple(vec[0:7].T), tuple(vec[7:14].T), m), axis=1)   # (7, 9)
         self.basis_R = [tuple(float(x) for x in row) for row in rest9]
-        self.basis_Ra = tuple(rest9[:, j:j + 1] for j in range(9))
         u0, _ = _unit_len(tuple(vec[14:18].T), m)
         f0, _ = _unit_len(tuple(vec[18:22].T), m)
         u0, f0 = np.stack(u0, 1), np.stack(f0, 1)
@@ -362,7 +367,6 @@ class _Rig:
         )
         self.limbs = [_LimbConsts(consts, k) for k in range(4)]
         self.limbs_a = _LimbConsts(consts, None)
-        self.arms_f0 = tuple(f0[:2, j:j + 1] for j in range(3))
         self.limb_bones = [(ix[s + a], ix[s + b], ix[s + c]) for s, a, b, c, _, _ in _LIMBS]
         self.limb_vis = np.array([[perm[j] for j in lm[4]] for lm in _LIMBS])     # (4, 3) raw
         self.foot_vis = perm[list(_FEET)]                                          # (4,) raw
@@ -399,6 +403,9 @@ class _Rig:
         self.ones4 = np.ones((4, 1))
         self.above = tuple(float(x) for x in skel.rest[0] - 0.5 * (mk[L.LEFT_HIP] + mk[L.RIGHT_HIP]))
         self.identity = [(0.0, 0.0, 0.0, 1.0)] * self.B
+        driven = {0, self.head, *self.torso, *([self.neck] if self.neck is not None else []),
+                  *(i for bones in self.limb_bones for i in bones)}
+        self.rest_bones = [i for i in range(self.B) if i not in driven]     # always identity
         self.not_seen = [False] * L.COUNT
         self.all_seen, self.all_good = [True] * L.COUNT, [True] * self.B
 
@@ -422,15 +429,17 @@ class _Rig:
             cols = self._cols[C] = ((self.used[:, None] * C + np.arange(3)).ravel(), self.used * C + 3)
         return cols
 
-    def visibility_columns(self, C: int) -> np.ndarray:
-        """Flat indices of all 33 visibilities in a ``(33, C)`` row block."""
-        return np.arange(L.COUNT) * C + 3
-
-    def inputs(self, rows: np.ndarray) -> np.ndarray:
-        """``(..., 33, C)`` MediaPipe rows → ``(..., 3E)`` flat solver input (used landmarks,
-        MediaPipe axes)."""
-        C = rows.shape[-1]
-        return np.take(rows.reshape(rows.shape[:-2] + (L.COUNT * C,)), self.columns(C)[0], axis=-1)
+    def inputs(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(N, 33, C)`` MediaPipe rows → ``(N, 3E)`` flat solver input (used landmarks,
+        MediaPipe axes) and ``(N, 33)`` visibilities, gathered in one pass."""
+        n, _, C = rows.shape
+        key = ("all", C)
+        cols = self._cols.get(key)
+        if cols is None:
+            cols = self._cols[key] = np.concatenate((self.columns(C)[0], np.arange(L.COUNT) * C + 3))
+        G = np.take(rows.reshape(n, L.COUNT * C), cols, axis=1)
+        E3 = 3 * len(self.used)
+        return G[:, :E3], G[:, E3:]
 
 
 class _LiveKernels:
@@ -714,21 +723,21 @@ class Solver:
         n = len(t)
         tracked = np.ones(n, dtype=bool) if tracked is None else np.asarray(tracked, dtype=bool).copy()
         rig = self._rig
-        X = rig.inputs(rows)                                          # (N, 3E)
+        X, vis = rig.inputs(rows)                                     # (N, 3E), (N, 33)
         # x·x is finite unless an entry is not (or absurdly large: then ask exactly).
         finite = np.isfinite(np.einsum("ij,ij->i", X, X))
         if not finite.all():
             finite |= np.isfinite(X).all(axis=1)
         tracked &= finite
-        C = rows.shape[-1]
-        seen = np.take(rows.reshape(n, L.COUNT * C), rig.visibility_columns(C), axis=1) >= self.config.visibility_threshold
+        seen = vis >= self.config.visibility_threshold
         seen &= tracked[:, None]                                      # (N, 33)
         # The chunks read the inputs coordinate by coordinate: (3E, N) rows, seen as (N, 3E).
         XT = np.empty((X.shape[1], n))
         if self._state.filt is not None:
             tk = np.flatnonzero(tracked)
-            for s in range(0, len(tk), FILTER_CHUNK):
-                part = tk[s:s + FILTER_CHUNK]
+            step = _even_step(len(tk), FILTER_CHUNK)
+            for s in range(0, len(tk), step):
+                part = tk[s:s + step]
                 if part[-1] - part[0] == len(part) - 1:     # a run of tracked frames: slices, no gather
                     part = slice(part[0], part[-1] + 1)
                     self._state.filt.run(t[part], X[part], XT.T[part])
@@ -738,8 +747,9 @@ class Solver:
             XT.T[...] = X
         local = np.empty((n, self._rig.B, 4))
         hips = np.empty((n, 3))
-        for s in range(0, n, BATCH_CHUNK):
-            e = min(s + BATCH_CHUNK, n)
+        step = _even_step(n, BATCH_CHUNK)
+        for s in range(0, n, step):
+            e = min(s + step, n)
             local[s:e], hips[s:e] = self._solve_chunk(t[s:e], XT.T[s:e], seen[s:e], tracked[s:e])
         return local, hips, tracked
 
@@ -764,8 +774,9 @@ class Solver:
         V = [V3[c][k] for k in range(len(rig.W)) for c in range(3)]
         qw, (share, neck, head) = K.bases.array(V[:42])
         q_hips = qw[0]
-        out = np.zeros((B, 4, n))
-        out[:, 3] = 1.0
+        out = np.empty((B, 4, n))
+        for i in rig.rest_bones:
+            out[i] = np.array(rig.identity[i])[:, None]
 
         def put(i, q):
             for j in range(4):
@@ -779,7 +790,6 @@ class Solver:
         c = rig.limbs_a
         parents = [qw[1], qw[1], qw[0], qw[0]]
         parent = tuple(np.stack([p_[j] for p_ in parents]) for j in range(4))
-        end = tuple(np.stack([q[j] for q in qw[3:7]]) for j in range(4))
         sT = seen.T
         va, vb, vc = rig.limb_vis.T
         valid = sT[va] & sT[vb]
@@ -805,8 +815,11 @@ class Solver:
         wf = np.zeros((4, n))
         wf[2:] = cfg.foot_roll_weight * (1.0 - w[2:]) * foot
         carry = (1.0 - w) * (1.0 - wf)
-        fr = quat.rotate_parts(end, c.ref)
-        b = tuple(w * nc + wf * frc for nc, frc in zip(nrm, fr))
+        # The feet's pull (legs only: the arms' weight is 0).
+        fr = quat.rotate_parts(tuple(np.stack((qw[5][j], qw[6][j])) for j in range(4)), tuple(x[2:] for x in c.ref))
+        b = tuple(w * nc for nc in nrm)
+        for bc, frc in zip(b, fr):
+            bc[2:] += wf[2:] * frc
         # The roll as a complex number in a plane frame (p, q) ⊥ u of each frame: the recurrence
         # r_t = carry·T_t r_{t−1} + b_t then becomes z_t = carry·e^{iφ_t} z_{t−1} + b_t, solved in
         # closed form. Any p ⊥ u will do: T_t p_{t−1} in frame t's (p, q) gives e^{iφ_t}.
