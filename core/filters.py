@@ -133,6 +133,9 @@ class OneEuroFilter:
     """
 
     def __init__(self, min_cutoff: float = 0.1, beta: float = 40.0, d_cutoff: float = 1.0):
+        if not (min_cutoff > 0.0 and beta >= 0.0 and d_cutoff > 0.0):
+            raise ValueError(f"One Euro filter: min_cutoff and d_cutoff must be > 0 and beta ≥ 0 "
+                             f"(got {min_cutoff}, {beta}, {d_cutoff})")
         self.min_cutoff, self.beta, self.d_cutoff = min_cutoff, beta, d_cutoff
         self.reset()
 
@@ -226,7 +229,8 @@ class OneEuroFilter:
         g = 2.0 * np.pi * dt
         k = g * self.d_cutoff
         k /= 1.0 + k
-        sc = g * self.beta
+        speed = self.beta > 0.0                               # (with beta 0 the speed has no say)
+        sc = g * self.beta if speed else g
         a = (1.0 - k) * sc / _previous(sc, 1.0)               # (1 − k)·s_t / s_{t−1}; the state is unscaled
         d = _step_back(xb, self._x)
         d *= (k * sc / dt)[:, :, None]
@@ -243,8 +247,11 @@ class OneEuroFilter:
             np.multiply(a[j][:, None], dx, out=tmp)
             dj += tmp                                         # the (scaled) speed
             dx = dj
-            np.abs(dj, out=kj)
-            kj += gm[j][:, None]
+            if speed:
+                np.abs(dj, out=kj)
+                kj += gm[j][:, None]
+            else:
+                kj[...] = gm[j][:, None]
             np.reciprocal(kj, out=kj)
             if j:                                             # y = x + weight·(y' − x)
                 np.subtract(yb[j - 1], xj, out=yj)

@@ -38,22 +38,30 @@ def _mediapipe_one_euro(t, x, min_cutoff, beta, d_cutoff):
     return np.array(out)
 
 
-def test_one_euro_matches_mediapipe_and_its_batch_form():
+@pytest.mark.parametrize("params", [(0.5, 5.0, 1.0), (0.1, 40.0, 1.0), (1.0, 0.0, 1.0)])  # ours, MediaPipe's, no speed term
+def test_one_euro_matches_mediapipe_and_its_batch_form(params):
     rng = np.random.default_rng(1)
     n = 700
     t = np.cumsum(rng.uniform(0.02, 0.05, n))
     t[100] = t[99]          # a repeated timestamp
     t[300] = t[297]         # one that goes back
     x = np.cumsum(rng.normal(0, 0.03, (n, 4)), axis=0)
-    ref = np.stack([_mediapipe_one_euro(t, x[:, j], 0.5, 5.0, 1.0) for j in range(4)], axis=1)
-    step = OneEuroFilter(0.5, 5.0, 1.0)
+    ref = np.stack([_mediapipe_one_euro(t, x[:, j], *params) for j in range(4)], axis=1)
+    step = OneEuroFilter(*params)
     a = np.stack([step(float(t[i]), x[i]).copy() for i in range(n)])
     assert np.abs(a - ref).max() < 1e-12
-    batch = OneEuroFilter(0.5, 5.0, 1.0)
-    cuts = [0, 1, 37, 300, 301, 700]      # continuing across calls, including 1-sample calls
-    b = np.concatenate([batch.run(t[s:e], x[s:e]) for s, e in zip(cuts[:-1], cuts[1:])])
+    batch = OneEuroFilter(*params)
+    cuts = [0, 1, 37, 300, 301, 650, 700]      # continuing across calls, including 1-sample calls
+    parts = [batch.run(t[s:e], x[s:e]) for s, e in zip(cuts[:-2], cuts[1:-1])]
+    parts += [np.stack([batch(float(t[i]), x[i]).copy() for i in range(650, 700)])]   # then live steps
+    b = np.concatenate(parts)
     assert np.abs(b - ref).max() < 1e-12
     assert np.abs(np.diff(ref, axis=0)).mean() < np.abs(np.diff(x, axis=0)).mean()  # it smooths
+
+
+def test_one_euro_rejects_meaningless_settings():
+    with pytest.raises(ValueError, match="beta"):
+        OneEuroFilter(0.5, -1.0, 1.0)
 
 
 @pytest.mark.parametrize("n", [1, 15, 16, 17, 1000])
