@@ -48,6 +48,13 @@ def main(argv: list[str]) -> int:
     call_us = _per_frame_us(lambda: [lambda: np.add(x, x)] * 2000, 3)
     print(f"same-process reference: one numpy call on 33×3 landmarks {call_us:.2f} µs")
     verdict = lambda v, target: "ok" if v <= target else "OVER"  # noqa: E731
+    # The batch path's array kernels compile on first use, once per process and avatar
+    # (core.kernel): setup, like tracing a Solver, so timed apart.
+    fresh = Solver(skel, SolverConfig())
+    t0 = time.perf_counter()
+    fresh.solve_rows(t[:64], rows[:64])
+    print(f"batch path setup: array kernels compiled on first use in {(time.perf_counter() - t0) * 1e3:.0f} ms "
+          "(once per process and avatar)")
     for smoothing in (True, False):
         cfg = SolverConfig(smoothing=smoothing)
         frames = [LandmarkFrame(float(t[i]), rows[i]) for i in range(n_live)]

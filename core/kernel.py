@@ -260,6 +260,9 @@ class _TraceOps:
 TRACE = _TraceOps()
 
 
+_ARRAY_CACHE: dict[str, tuple] = {}
+
+
 class Kernel:
     """A compiled trace: call it with the same structure of arguments as the traced function's
     symbolic ones (nested tuples/lists of floats); it returns the same structure of floats (lists
@@ -274,16 +277,34 @@ class Kernel:
     next runs on arrays of that shape, so copy what must outlive that.
     """
 
-    def __init__(self, fn: Callable, source: str, array_fn: Callable, array_source: str,
-                 registers: tuple[int, int], name: str):
+    def __init__(self, fn: Callable, source: str, name: str, make_array: Callable):
         self.fn, self.source, self.__name__ = fn, source, name
-        self._array_fn, self.array_source, self._registers = array_fn, array_source, registers
+        self._make_array = make_array      # compiled on first use: the live path never needs it
+        self._array_fn: Callable | None = None
         self._work: dict[tuple, list] = {}
 
     def __call__(self, *args):
         return self.fn(*args)
 
+    @property
+    def array_source(self) -> str:
+        self._compile_array()
+        return self._array_source
+
+    def _compile_array(self) -> None:
+        if self._array_fn is None:
+            # The scalar source spells out the whole trace (constants included): kernels traced
+            # alike, e.g. by each Solver of one avatar, share one compiled array form.
+            made = _ARRAY_CACHE.get(self.source)
+            if made is None:
+                if len(_ARRAY_CACHE) >= 512:
+                    _ARRAY_CACHE.clear()
+                made = _ARRAY_CACHE[self.source] = self._make_array()
+            self._array_fn, self._array_source, self._registers = made
+            self._make_array = None
+
     def array(self, *args):
+        self._compile_array()
         shapes: list[tuple] = []
         _shapes(args, shapes)
         shape = np.broadcast_shapes(*shapes)
@@ -574,13 +595,17 @@ def trace(fn: Callable, shapes: tuple, name: str = "kernel") -> Kernel:
     source = "\n".join(lines) + "\n"
     ns = dict(_NS, INF=math.inf)
     exec(compile(source, f"<kernel {name}>", "exec"), ns)
-    code, final, registers = _emit_array(keep, result)
-    names = [f"t{i + 1}" for i in range(registers[0])] + [f"k{i + 1}" for i in range(registers[1])]
-    lines = [head[0].replace("(", "(work, ", 1)]
-    if names:
-        lines.append(f"    {', '.join(names)}{',' if len(names) == 1 else ''} = work")
-    lines += head[1:] + ["    " + ln for ln in code] + [f"    return {final}"]
-    array_source = "\n".join(lines) + "\n"
-    ans = dict(_ARRAY_NS, INF=math.inf)
-    exec(compile(array_source, f"<kernel {name} on arrays>", "exec"), ans)
-    return Kernel(ns[name], source, ans[name], array_source, registers, name)
+
+    def make_array():
+        code, final, registers = _emit_array(keep, result)
+        names = [f"t{i + 1}" for i in range(registers[0])] + [f"k{i + 1}" for i in range(registers[1])]
+        lines = [head[0].replace("(", "(work, ", 1)]
+        if names:
+            lines.append(f"    {', '.join(names)}{',' if len(names) == 1 else ''} = work")
+        lines += head[1:] + ["    " + ln for ln in code] + [f"    return {final}"]
+        array_source = "\n".join(lines) + "\n"
+        ans = dict(_ARRAY_NS, INF=math.inf)
+        exec(compile(array_source, f"<kernel {name} on arrays>", "exec"), ans)
+        return ans[name], array_source, registers
+
+    return Kernel(ns[name], source, name, make_array)
