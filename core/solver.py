@@ -290,6 +290,16 @@ def _torso(q_hips, q_top, q_head, exps, m):
             quat.power_parts(head, exps[2], m))
 
 
+def _snap(a: np.ndarray) -> np.ndarray:
+    """Rest constants within 1e-12 of 0 or ±1 made exact (a T-pose's axes are, to rounding), so
+    the traced kernels fold them away; a change far below any pose's precision."""
+    a = np.array(a, dtype=np.float64)
+    a[np.abs(a) < 1e-12] = 0.0
+    one = np.abs(np.abs(a) - 1.0) < 1e-12
+    a[one] = np.sign(a[one])
+    return a
+
+
 def _even_step(n: int, most: int) -> int:
     """Pass length for n frames in passes of at most ``most``, all about equal (no short tail
     pass, and one set of kernel buffers)."""
@@ -348,7 +358,7 @@ class _Rig:
         m = ARRAY
         vec = _WEIGHTS @ skel.markers                             # (26, 3) rest vectors
         rest9 = np.stack(_frame(tuple(vec[0:7].T), tuple(vec[7:14].T), m), axis=1)   # (7, 9)
-        self.basis_R = [tuple(float(x) for x in row) for row in rest9]
+        self.basis_R = [tuple(float(x) for x in row) for row in _snap(rest9)]
         u0, _ = _unit_len(tuple(vec[14:18].T), m)
         f0, _ = _unit_len(tuple(vec[18:22].T), m)
         u0, f0 = np.stack(u0, 1), np.stack(f0, 1)
@@ -365,6 +375,7 @@ class _Rig:
             hinge=hinge, ref=h, alt=np.cross(u0, h), u0=u0, f0=f0, lo=np.sin(blend[:, 0]), inv_span=1.0 / (np.sin(blend[:, 1]) - np.sin(blend[:, 0])),
             max_hinge=np.radians([cfg.elbow_max_deg] * 2 + [cfg.knee_max_deg] * 2), knee=np.array([0.0, 0.0, 1.0, 1.0]),
         )
+        consts = {k: _snap(v) for k, v in consts.items()}
         self.limbs = [_LimbConsts(consts, k) for k in range(4)]
         self.limbs_a = _LimbConsts(consts, None)
         self.limb_bones = [(ix[s + a], ix[s + b], ix[s + c]) for s, a, b, c, _, _ in _LIMBS]
