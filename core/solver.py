@@ -49,10 +49,11 @@ from core.skeleton import Skeleton
 
 SCALAR, ARRAY = quat.SCALAR, quat.ARRAY
 
-#: Frames per pass of the batch path: large enough to amortise each array call, small enough for
-#: the working set to stay in cache.
-BATCH_CHUNK = 4096
-FILTER_CHUNK = 2048     # the One Euro filter touches every landmark coordinate: smaller passes stay in cache
+#: Most frames per pass of the batch path (passes are made about equal): large enough to amortise
+#: each array call, small enough for the kernels' buffers to stay near the cache (measured by
+#: ``posebridge bench solver``: 4096–8192 within a few per cent, 2048 ~8 % slower).
+BATCH_CHUNK = 8192
+FILTER_CHUNK = 4096     # the One Euro filter's passes (it touches every landmark coordinate)
 
 
 @dataclass
@@ -347,13 +348,18 @@ class _Rig:
         W = _WEIGHTS[:, perm]
         self.used = np.flatnonzero(np.abs(W).sum(0) > 0)
         self.W = W[:, self.used].copy()
-        # The solver's input is flat: (x, y, z) of each used landmark, in MediaPipe's axes (the
-        # One Euro filter commutes with the sign flips). VRM1 = sign · MediaPipe, per axis
-        # (``core.frames``), applied to the landmark vectors: ``M`` does weights and signs in one.
+        # The solver's input is flat, in MediaPipe's axes (the One Euro filter commutes with the
+        # sign flips) and by axis: the x of every used landmark, then the y's, then the z's (the
+        # batch path then reads each axis as one block of rows). VRM1 = sign · MediaPipe, per
+        # axis (``core.frames``), applied to the landmark vectors: ``M`` does weights and signs
+        # in one, into x, y, z of each vector in turn.
+        E = len(self.used)
+        by_axis = (np.arange(E)[None, :] * 3 + np.arange(3)[:, None]).ravel()   # interleaved index of each
         self.sign3 = np.array([-1.0 if cfg.mirror else 1.0, -1.0, -1.0])
-        self.M = np.kron(self.W, np.diag(self.sign3))                  # (78, 3E)
+        self.M = np.kron(self.W, np.diag(self.sign3))[:, by_axis]      # (78, 3E)
         self.W_axes = [self.W * sg for sg in self.sign3]
-        self.rest_x = (skel.markers[perm][self.used] * self.sign3).ravel()   # what the weights see at rest
+        self.rest_x = (skel.markers[perm][self.used] * self.sign3).T.ravel()   # what the weights see at rest
+        self._by_axis = by_axis
         self._cols: dict = {}
         m = ARRAY
         vec = _WEIGHTS @ skel.markers                             # (26, 3) rest vectors
@@ -437,7 +443,7 @@ class _Rig:
         visibilities."""
         cols = self._cols.get(C)
         if cols is None:
-            cols = self._cols[C] = ((self.used[:, None] * C + np.arange(3)).ravel(), self.used * C + 3)
+            cols = self._cols[C] = ((self.used[:, None] * C + np.arange(3)).ravel()[self._by_axis], self.used * C + 3)
         return cols
 
     def inputs(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -779,9 +785,9 @@ class Solver:
             st.last_x = X[tk[-1]].copy()
         K = self._kernels
         # The 26 vectors' components in VRM1 axes, x, y, z of each in turn (as rig.M makes them):
-        # one product per axis, of the signed weights and that coordinate of every landmark.
-        XT = X.T
-        V3 = [np.dot(Wc, XT[c::3]) for c, Wc in enumerate(rig.W_axes)]
+        # one product per axis, of the signed weights and that axis's block of input rows.
+        XT, E = X.T, len(rig.used)
+        V3 = [np.dot(Wc, XT[c * E:(c + 1) * E]) for c, Wc in enumerate(rig.W_axes)]
         V = [V3[c][k] for k in range(len(rig.W)) for c in range(3)]
         qw, (share, neck, head) = K.bases.array(V[:42])
         q_hips = qw[0]
