@@ -12,6 +12,10 @@ folded in; they become literals of the generated code.
 
 Used by the solver's live path, where one frame costs a few thousand float operations and the
 overhead between them is a third of the time. ``Kernel.source`` shows the generated code.
+
+The same record also compiles for arrays (``Kernel.array``, the batch path): one ufunc call per
+step, each writing into a buffer the kernel keeps, so a pass allocates nothing and the folded steps
+cost nothing there either. ``Kernel.array_source`` shows that code.
 """
 from __future__ import annotations
 
@@ -560,7 +564,9 @@ def _emit_array(lines: list, result) -> tuple[list[str], str, tuple[int, int]]:
         else:
             ufunc = _UFUNCS[fmt]
             r = where[outs[0]] = register("k" if ufunc in _BOOLEAN else "t")
-            code.append(f"{ufunc}({', '.join(a)}, out={r})")
+            # out positionally where numpy allows it: a cheaper call
+            out = f"out={r}" if ufunc in ("maximum", "minimum") else r
+            code.append(f"{ufunc}({', '.join(a)}, {out})")
         for x in {x.name for x in args if isinstance(x, Sym)}:    # freed after the outputs are placed
             if last.get(x) == i and x in where:
                 r = where.pop(x)

@@ -24,12 +24,13 @@ avatar's rest landmarks (``Skeleton.markers``); ``q_local = q_parent_world⁻¹ 
 - Quaternion signs are continuous over time (dot ≥ 0 with the previous frame).
 
 Two paths, one set of formulas. The per-frame geometry is written once, on vectors and
-quaternions held as tuples of components (``core.quat`` "component form"): the live path
-(``Solver.solve``) evaluates it on Python floats, one frame at a time, which costs no per-call array
-overhead; the batch path (``Solver.solve_rows``) evaluates the very same functions on arrays of
-many frames. What carries from frame to frame (the One Euro filter, the roll, holds, signs) is a
-step on the live path and its closed form on the batch path (``core.filters.linear_recurrence``);
-``tests/test_solver.py`` checks that both give the same numbers.
+quaternions held as tuples of components (``core.quat`` "component form") and traced once per
+avatar into straight-line kernels (``core.kernel``, the rest constants folded in): the live path
+(``Solver.solve``) runs them on Python floats, one frame at a time, which costs no per-call array
+overhead; the batch path (``Solver.solve_rows``) runs the very same traces on arrays of thousands
+of frames, one ufunc per step into kept buffers. What carries from frame to frame (the One Euro
+filter, the roll, holds, signs) is a step on the live path and its closed form on the batch path
+(``core.filters``); ``tests/test_solver.py`` checks that both give the same numbers.
 """
 from __future__ import annotations
 
