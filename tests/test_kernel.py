@@ -124,3 +124,46 @@ def test_array_kernel_equals_the_array_formula():
         assert got[4] == 0.0
     assert min(np.abs(np.array(got[0]).T - q).max(), np.abs(np.array(got[0]).T + q).max()) < 1e-9
     assert "from_matrix_into" in k.array_source and " + " not in k.array_source
+
+
+def test_solver_kernels_on_arrays_equal_them_on_floats():
+    # Each of the solver's kernels, run on arrays of frames, gives per frame what it gives on
+    # floats (the live path): the batch path's geometry is the live path's, frame by frame.
+    solver = Solver(default_skeleton())
+    K = solver._kernels
+    rng = np.random.default_rng(4)
+    n = 40
+
+    def unit(k):
+        v = rng.normal(size=(k, n))
+        return v / np.linalg.norm(v, axis=0)
+
+    def at(x, i):          # frame i of the arguments, as floats (and bools)
+        if isinstance(x, (tuple, list)):
+            return type(x)(at(v, i) for v in x)
+        return x[i].item() if isinstance(x, np.ndarray) else x
+
+    cases = [(K.bases, (list(rng.normal(size=(42, n))),)),
+             (K.ground, (tuple(rng.normal(size=(4, n))), tuple(rng.uniform(size=(4, n)) < 0.7),
+                         tuple(rng.uniform(0.5, 1.0, (2, n))), tuple((rng.uniform(size=(2, n)) < 0.8) * 1.0),
+                         tuple(unit(4)))),
+             (K.plane, (tuple(unit(3)),)),
+             (K.roll_terms, (tuple(unit(3)), tuple(unit(3)), tuple(unit(3)), tuple(unit(3)), tuple(unit(3)),
+                             rng.uniform(size=n), tuple(rng.normal(size=(3, n)))))]
+    for k in range(4):
+        cases.append((K.pre[k], (tuple(rng.normal(size=(3, n))), tuple(rng.normal(size=(3, n))), tuple(unit(4)),
+                                 (rng.uniform(size=n) < 0.8) * 1.0)))
+        cases.append((K.post[k], (tuple(unit(3)), tuple(rng.normal(size=(3, n))), tuple(unit(3)), tuple(unit(4)),
+                                  tuple(unit(4)))))
+    for kernel, args in cases:
+        got = kernel.array(*args)
+        for i in range(n):
+            want = kernel(*at(args, i))
+            _close(np.ravel([np.ravel(np.broadcast_to(np.asarray(g, dtype=float), (n,)))[i] for g in _leaves(got)]),
+                   np.ravel([float(w) for w in _leaves(want)]), 1e-14)
+
+
+def _leaves(x):
+    if isinstance(x, (tuple, list)):
+        return [leaf for v in x for leaf in _leaves(v)]
+    return [x]
