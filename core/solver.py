@@ -740,35 +740,39 @@ class Solver:
         rows = np.asarray(rows, dtype=np.float64)
         n = len(t)
         tracked = np.ones(n, dtype=bool) if tracked is None else np.asarray(tracked, dtype=bool).copy()
-        rig = self._rig
-        X, vis = rig.inputs(rows)                                     # (N, 3E), (N, 33)
-        # x·x is finite unless an entry is not (or absurdly large: then ask exactly).
-        finite = np.isfinite(np.einsum("ij,ij->i", X, X))
-        if not finite.all():
-            finite |= np.isfinite(X).all(axis=1)
-        tracked &= finite
-        seen = vis >= self.config.visibility_threshold
-        seen &= tracked[:, None]                                      # (N, 33)
-        # The chunks read the inputs coordinate by coordinate: (3E, N) rows, seen as (N, 3E).
-        XT = np.empty((X.shape[1], n))
-        if self._state.filt is not None:
-            tk = np.flatnonzero(tracked)
-            step = _even_step(len(tk), FILTER_CHUNK)
-            for s in range(0, len(tk), step):
-                part = tk[s:s + step]
-                if part[-1] - part[0] == len(part) - 1:     # a run of tracked frames: slices, no gather
-                    part = slice(part[0], part[-1] + 1)
-                    self._state.filt.run(t[part], X[part], XT.T[part])
-                else:
-                    XT.T[part] = self._state.filt.run(t[part], X[part])
-        else:
-            XT.T[...] = X
-        local = np.empty((n, self._rig.B, 4))
+        rig, filt = self._rig, self._state.filt
+        local = np.empty((n, rig.B, 4))
         hips = np.empty((n, 3))
         step = _even_step(n, BATCH_CHUNK)
+        # One pass at a time from the rows to the poses, so each stage reads what the one before
+        # left in cache. The pass reads its inputs coordinate by coordinate: (3E, n) rows, seen
+        # as (n, 3E) (one buffer for all passes).
+        XT = np.empty((3 * len(rig.used), min(step, n)))
         for s in range(0, n, step):
             e = min(s + step, n)
-            local[s:e], hips[s:e] = self._solve_chunk(t[s:e], XT.T[s:e], seen[s:e], tracked[s:e])
+            X, vis = rig.inputs(rows[s:e])                            # (n, 3E), (n, 33)
+            tr = tracked[s:e]
+            # x·x is finite unless an entry is not (or absurdly large: then ask exactly).
+            finite = np.isfinite(np.einsum("ij,ij->i", X, X))
+            if not finite.all():
+                finite |= np.isfinite(X).all(axis=1)
+            tr &= finite
+            seen = vis >= self.config.visibility_threshold
+            seen &= tr[:, None]                                       # (n, 33)
+            Xp = XT[:, :e - s].T
+            if filt is not None:
+                tk = np.flatnonzero(tr)
+                fstep = _even_step(len(tk), FILTER_CHUNK)
+                for f in range(0, len(tk), fstep):
+                    part = tk[f:f + fstep]
+                    if part[-1] - part[0] == len(part) - 1:   # a run of tracked frames: slices, no gather
+                        part = slice(part[0], part[-1] + 1)
+                        filt.run(t[s:e][part], X[part], Xp[part])
+                    else:
+                        Xp[part] = filt.run(t[s:e][part], X[part])
+            else:
+                Xp[...] = X
+            local[s:e], hips[s:e] = self._solve_chunk(t[s:e], Xp, seen, tr)
         return local, hips, tracked
 
     def _solve_chunk(self, t: np.ndarray, X: np.ndarray, seen: np.ndarray, tracked: np.ndarray):
