@@ -1,7 +1,8 @@
 """Temporal filters. Times in seconds; values in whatever units the caller uses (metres here).
 
 Each filter has a one-sample step (the live path) and a whole-sequence form (the batch path) that
-gives the same numbers in a few array passes, built on :func:`linear_recurrence`.
+gives the same numbers in a few array passes, on the recurrence blocks of
+:func:`linear_recurrence` (which the solver's batch path also uses for the roll).
 """
 from __future__ import annotations
 
@@ -13,15 +14,14 @@ _BLOCK = 16
 _TINY = 1e-150
 
 
-def linear_recurrence(a: np.ndarray, b: np.ndarray, y0: np.ndarray, overwrite_b: bool = False) -> np.ndarray:
+def linear_recurrence(a: np.ndarray, b: np.ndarray, y0: np.ndarray) -> np.ndarray:
     """``y_t = a_t · y_{t−1} + b_t`` for t = 0…N−1 along axis 0, from ``y_{−1} = y0``.
 
     ``a`` broadcasts against ``b`` (e.g. ``(N, 1)`` against ``(N, E)``), real or complex. The
     sequence is cut into blocks of 16 samples; all blocks step together from a zero start (16
     array operations across blocks, not N), are chained by a log-depth doubling scan over the
     block ends, and each block then adds its start value carried by its running product of ``a``.
-    Only products and sums: no division, so nothing overflows. With ``overwrite_b`` the result
-    may be written into ``b`` (then returned).
+    Only products and sums: no division, so nothing overflows.
 
     The blocks are held sample-in-block first, ``(16, blocks, ...)``, so that each step is one
     contiguous pass (a strided step costs several times a copy into this layout and back).
@@ -34,11 +34,8 @@ def linear_recurrence(a: np.ndarray, b: np.ndarray, y0: np.ndarray, overwrite_b:
     m = -(-n // _BLOCK)
     at = _blocks(np.broadcast_to(a, (n,) + a.shape[1:]), m, 1.0)
     y = _blocks(np.broadcast_to(b, (n,) + shape), m, 0.0, dtype)
-    if at.shape[2:] == (1,) * (at.ndim - 2) and dtype.kind == "f":
-        _shared_steps(at.reshape(_BLOCK, m), y, y0)
-    else:
-        _steps(at, y, y0)
-    out = b if overwrite_b and b.shape[1:] == shape and b.dtype == dtype else np.empty((n,) + shape, dtype)
+    _steps(at, y, y0)
+    out = np.empty((n,) + shape, dtype)
     _unblock(y, out)
     return out
 
@@ -101,24 +98,6 @@ def _steps(a: np.ndarray, y: np.ndarray, y0) -> None:
         y += P
     else:
         y += P * starts
-
-
-def _shared_steps(a: np.ndarray, y: np.ndarray, y0) -> None:
-    """One real factor per sample, ``a (16, m)``: each block's end from a zero start is then a
-    weighted sum of its b, so after the scan a single pass from the true starts gives y (in
-    place on ``y (16, m, ...)`` holding b), with no correction pass."""
-    ex = (slice(None),) * 2 + (None,) * (y.ndim - 2)
-    rev = np.cumprod(a[::-1], axis=0)[::-1]       # a_j · … · a_15 in each block
-    w = np.ones(a.shape)
-    w[:-1] = rev[1:]                               # b_j's weight in its block's end
-    B = (y * w[ex]).sum(axis=0)
-    A = rev[0][ex[1:]].copy()
-    tmp = _scan(A, B, y0)                          # the block starts, then each step's carry
-    tmp *= a[0][ex[1:]]
-    y[0] += tmp
-    for j in range(1, _BLOCK):
-        np.multiply(a[j][ex[1:]], y[j - 1], out=tmp)
-        y[j] += tmp
 
 
 class OneEuroFilter:

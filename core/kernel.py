@@ -514,10 +514,7 @@ def _from_matrix_into(x, y, z, w, k, big, m00, m01, m02, m10, m11, m12, m20, m21
     np.greater(w, 0.5, out=big)
     if not big.all():
         i = np.flatnonzero(~big)
-        a00, a01, a02, a10, a11, a12, a20, a21, a22 = (_at(v, i) for v in (m00, m01, m02, m10, m11, m12, m20, m21, m22))
-        x[i] = 0.5 * np.copysign(np.sqrt(np.maximum(1.0 + a00 - a11 - a22, 0.0)), a21 - a12)
-        y[i] = 0.5 * np.copysign(np.sqrt(np.maximum(1.0 - a00 + a11 - a22, 0.0)), a02 - a20)
-        z[i] = 0.5 * np.copysign(np.sqrt(np.maximum(1.0 - a00 - a11 + a22, 0.0)), a10 - a01)
+        x[i], y[i], z[i], _ = quat.ARRAY.from_matrix(*(_at(v, i) for v in (m00, m01, m02, m10, m11, m12, m20, m21, m22)))
 
 
 _ARRAY_NS["from_matrix_into"] = _from_matrix_into

@@ -850,18 +850,17 @@ class Solver:
         p1, q1 = tuple(x[:, 1:] for x in p), tuple(x[:, 1:] for x in q)
         ar, ai, br, bi, rev = K.roll_terms.array(tuple(x[:, :-1] for x in u1), u, tuple(x[:, :-1] for x in p),
                                                  p1, q1, carry, b)
-        dot = _dot
         if st.roll is not None:
             r0 = np.array(st.roll).T
         else:
             r0 = np.array(_rest_roll(tuple(x[:, :1] for x in parent), tuple(x[:, :1] for x in u), c, m))[..., 0]
         p0, q0 = tuple(x[:, 0] for x in p), tuple(x[:, 0] for x in q)
-        z0 = dot(r0, p0) + 1j * dot(r0, q0)
+        z0 = _dot(r0, p0) + 1j * _dot(r0, q0)
         a = ar + 1j * ai
         bz = br + 1j * bi
         if rev.any():       # a bone that reversed restarts from its rest roll (as on the live path)
             rr = _rest_roll(parent, u, c, m)
-            bz = np.where(rev, bz + carry * (dot(rr, p1) + 1j * dot(rr, q1)), bz)
+            bz = np.where(rev, bz + carry * (_dot(rr, p1) + 1j * _dot(rr, q1)), bz)
             a = np.where(rev, 0.0, a)
         z = linear_recurrence(a.T, bz.T, z0).T
         zr, zi = z.real, z.imag
@@ -878,8 +877,7 @@ class Solver:
                 put(i, q)
 
         # Low visibility: hold the last good local rotation, then ease to rest.
-        all_seen = seen.all()
-        good = None if all_seen else (np.dot(~seen, rig.gate) == 0).T     # (B, n)
+        good = None if seen.all() else (np.dot(~seen, rig.gate) == 0).T     # (B, n)
         if st.last_good is None:
             st.last_good, st.t_good = list(rig.identity), [-math.inf] * B
         hold, ease = cfg.hold_seconds, cfg.hold_seconds + cfg.ease_seconds
