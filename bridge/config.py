@@ -9,6 +9,9 @@ flags take a list (a single string is accepted too)::
     record = ["session.pose.jsonl"]
     mirror = true
     speed = 1.0
+    smoothing = "live"          # or "off"; ``no-smoothing = true`` is the same as "off"
+    smoothing-lag = 1
+    smoothing-strength = 0.5
 
 A flag given on the command line overrides the file's value (for a repeatable flag the flags
 replace the file's list). Relative paths in the file (source, record, avatar) are taken relative
@@ -38,7 +41,10 @@ class RunSettings:
     record: list[str] = field(default_factory=list)
     avatar: str | None = None
     mirror: bool = False
-    no_smoothing: bool = False
+    no_smoothing: bool = False          # an alias of smoothing = "off"; resolve() keeps the two agreeing
+    smoothing: str = "live"             # core.solver.SMOOTHING_MODES; ``run`` takes live or off
+    smoothing_lag: int = 0              # frames of fixed lag (live)
+    smoothing_strength: float = 1.0     # scales the filter's process noise: lower = smoother, more lag
     loop: bool = False
     speed: float = 1.0
     fps: float | None = None
@@ -54,7 +60,8 @@ class RunSettings:
 
 _TYPES: dict[str, tuple[type, ...]] = {
     "source": (str,), "vmc": (list,), "no_vmc": (bool,), "vmc_profile": (str,), "ws": (str,), "no_ws": (bool,), "record": (list,),
-    "avatar": (str,), "mirror": (bool,), "no_smoothing": (bool,), "loop": (bool,), "speed": (int, float),
+    "avatar": (str,), "mirror": (bool,), "no_smoothing": (bool,),
+    "smoothing": (str,), "smoothing_lag": (int,), "smoothing_strength": (int, float), "loop": (bool,), "speed": (int, float),
     "fps": (int, float), "duration": (int, float), "allow_remote": (bool,), "token": (str,),
     "provider": (str,), "threads": (int,), "mode": (str,), "log_interval": (int, float),
 }
@@ -104,22 +111,33 @@ def load_config(path: str | os.PathLike) -> dict:
     return out
 
 
+def _apply(s: RunSettings, given: dict, where: str | None) -> None:
+    """Set one layer's values on ``s``. ``no_smoothing`` is an alias of ``smoothing = "off"``,
+    applied within its own layer, so a later layer's ``smoothing`` still overrides it."""
+    no_smoothing = given.pop("no_smoothing", None)
+    for k, v in given.items():
+        setattr(s, k, v)
+    if no_smoothing:
+        mode = given.get("smoothing")
+        if mode is not None and mode != "off":
+            raise FormatError(f"--no-smoothing contradicts --smoothing {mode}; give one of them" if where is None else
+                              f"{where}: no-smoothing = true contradicts smoothing = {mode!r}; give one of them")
+        s.smoothing = "off"
+    s.no_smoothing = s.smoothing == "off"
+
+
 def resolve(args: argparse.Namespace) -> RunSettings:
     """Merge: built-in defaults, then ``args.config`` (if any), then every flag the user gave.
 
     Flags are recognised as "given" when their parsed value is not None (``add_run_arguments``
-    declares every default as None for that reason).
+    declares every default as None for that reason). The smoothing values are checked later, by
+    ``SolverConfig``.
     """
     s = RunSettings()
     cfg_path = getattr(args, "config", None)
     if cfg_path:
-        for k, v in load_config(cfg_path).items():
-            setattr(s, k, v)
+        _apply(s, load_config(cfg_path), str(cfg_path))
         s.config = cfg_path
-    for f in fields(RunSettings):
-        if f.name == "config":
-            continue
-        v = getattr(args, f.name, None)
-        if v is not None:
-            setattr(s, f.name, v)
+    flags = {f.name: getattr(args, f.name, None) for f in fields(RunSettings) if f.name != "config"}
+    _apply(s, {k: v for k, v in flags.items() if v is not None}, None)
     return s

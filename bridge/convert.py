@@ -16,7 +16,7 @@ from bridge.errors import UserError
 from core.landmarks import LandmarkFrame
 from core.pose import Pose
 from core.skeleton import Skeleton
-from core.solver import SolverConfig, solve_batch
+from core.solver import MAX_SMOOTHING_LAG, SMOOTHING_MODES, SolverConfig, solve_batch
 from protocols.landmarks_file import LandmarkHeader, LandmarkJournal, ReadReport, load_landmarks
 from protocols.pose_file import PoseHeader, PoseJournal, read_pose_file
 
@@ -31,13 +31,40 @@ def add_convert_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--avatar", help="VRM 0.x/1.0 avatar whose skeleton to solve for (and, for .vrm output, the model"
                                     " the motion is baked into; default: the bundled mannequin)")
     p.add_argument("--mirror", action="store_true", help="make the avatar the person's mirror image")
-    p.add_argument("--no-smoothing", action="store_true", help="turn every temporal filter off")
+    p.add_argument("--smoothing", metavar="{offline,live,off}",
+                   help="offline: the whole clip smoothed forward and backward (default); live: the causal "
+                        "filter of posebridge run; off: none")
+    p.add_argument("--no-smoothing", action="store_true", help="the same as --smoothing off")
+    p.add_argument("--smoothing-lag", type=int, default=0, metavar="N",
+                   help=f"live: N frames of fixed lag, smoother, N frames later (0–{MAX_SMOOTHING_LAG}, default 0)")
+    p.add_argument("--smoothing-strength", type=float, default=1.0, metavar="X",
+                   help="lower = smoother, more lag (default 1.0)")
     p.add_argument("--no-grounding", action="store_true", help="keep the hips at rest height instead of on the feet")
     p.add_argument("--fps", type=float, help="frame rate of a JSON landmark array or image folder; resampling rate for .vrma/.vrm")
     p.add_argument("--tolerance", type=float, metavar="DEG", help="keyframe reduction bound for .vrma/.vrm, degrees")
     p.add_argument("--mode", choices=("image", "video"), default="video", help="inference mode for video input")
     p.add_argument("--provider", default="cpu", help="onnxruntime execution provider (cpu, cuda, coreml, directml)")
     p.add_argument("--threads", type=int, help="inference threads")
+
+
+def solver_config(args: argparse.Namespace) -> SolverConfig:
+    """The solver settings of a conversion; UserError (one line) for bad smoothing values.
+
+    Smoothing defaults to "offline" for every input: a file is a whole clip, so each frame can be
+    smoothed with the frames after it too."""
+    mode = args.smoothing
+    if args.no_smoothing:
+        if mode not in (None, "off"):
+            raise UserError(f"--no-smoothing contradicts --smoothing {mode}; give one of them")
+        mode = "off"
+    mode = "offline" if mode is None else mode
+    if mode not in SMOOTHING_MODES:
+        raise UserError(f"--smoothing {mode!r}: choose {', '.join(SMOOTHING_MODES)}")
+    try:
+        return SolverConfig(mirror=args.mirror, smoothing=mode, smoothing_lag=args.smoothing_lag,
+                            smoothing_strength=args.smoothing_strength, grounding=not args.no_grounding)
+    except ValueError as exc:
+        raise UserError(str(exc)) from None
 
 
 def _suffix(path: str, choices: tuple[str, ...]) -> str | None:
@@ -61,7 +88,8 @@ def _infer(args) -> tuple[LandmarkHeader, list[LandmarkFrame]]:
         raise UserError(f"pose inference is not available: {exc}") from None
     from bridge.inference.models import ModelsUnavailable
     try:
-        est = PoseEstimator(mode=args.mode, threads=args.threads, provider=args.provider, smooth=not args.no_smoothing)
+        # Raw landmarks: the solver filters them once (the estimator's filter would add its lag).
+        est = PoseEstimator(mode=args.mode, threads=args.threads, provider=args.provider, smooth=False)
     except (ModelsUnavailable, ValueError) as exc:
         raise UserError(str(exc)) from None
     try:
@@ -116,6 +144,7 @@ def convert_main(args: argparse.Namespace) -> int:
     out_kind = _suffix(args.output, OUTPUTS)
     if out_kind is None:
         raise UserError(f"{args.output}: unknown output type; use one of {', '.join(OUTPUTS)}")
+    cfg = solver_config(args)
     if out_kind == ".vrm" and not args.avatar:
         # Bake into the bundled mannequin, whose skeleton is the default one.
         from bridge.avatars import DEFAULT_AVATAR
@@ -144,7 +173,7 @@ def convert_main(args: argparse.Namespace) -> int:
         if out_kind == ".landmarks.jsonl":
             from bridge.inference.cli import convert_to_landmarks
             return convert_to_landmarks(inp, args.output, mode=args.mode, fps=args.fps, threads=args.threads,
-                                        provider=args.provider, smooth=not args.no_smoothing)
+                                        provider=args.provider, smooth=cfg.smoothing != "off")
         lheader, frames = _infer(args)
     if not frames:
         raise UserError(f"{inp}: no usable frames")
@@ -157,7 +186,6 @@ def convert_main(args: argparse.Namespace) -> int:
         except OSError as exc:
             raise UserError(f"cannot write {args.output}: {exc.strerror or exc}") from None
     else:
-        cfg = SolverConfig(mirror=args.mirror, smoothing=not args.no_smoothing, grounding=not args.no_grounding)
         poses = solve_batch(frames, skel, cfg)
         header = PoseHeader(mirror=args.mirror, avatar=avatar_label(args.avatar),
                             extra={"source": lheader.source} if lheader.source else {})

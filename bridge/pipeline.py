@@ -21,6 +21,10 @@ Faults are handled here, the same way for every source (see ``bridge.sources`` f
 - bad frames (not an image, NaN landmarks, inference errors) are skipped and counted;
 - an output or recorder that raises is counted and logged (rate-limited), never stops the loop.
 
+A solver with a fixed smoothing lag returns no pose for a frame while its lag fills (counted as
+``held``, not as a drop); at the end of the stream or a stop its ``flush()`` poses go to the
+recorders only (the live outputs have moved on by then).
+
 Times: ``t`` is seconds on the source's clock (files: the file's own timestamps, shifted by one
 period per loop; cameras: the pipeline's wall clock since start), non-decreasing through every
 stage. Latencies are ``time.perf_counter`` seconds recorded into :class:`~bridge.telemetry.Telemetry`.
@@ -142,7 +146,10 @@ class Estimator(Protocol):
 
 
 class SolverLike(Protocol):
-    def solve(self, frame: LandmarkFrame) -> Pose: ...
+    """``solve`` returns None while a fixed smoothing lag fills (that frame's pose comes out with
+    a later call); ``flush`` (optional) gives the poses still held back at the end of a stream."""
+
+    def solve(self, frame: LandmarkFrame) -> Pose | None: ...
 
 
 @dataclass
@@ -604,6 +611,12 @@ class Pipeline:
                     self._rate.warn("solve", "solver failed on a frame (%s); skipped", exc)
                     continue
                 tel.latency("solve", time.perf_counter() - t0)
+                if pose is None:
+                    # The smoothing lag is filling: this frame's pose comes out with a later one.
+                    tel.count("held")
+                    if self.recorders and not item.synthetic:
+                        self._rec_q.put(("landmarks", frame))
+                    continue
                 if pose.t < last_t:
                     pose.t = last_t
                 last_t = pose.t
@@ -618,7 +631,27 @@ class Pipeline:
                 seq += 1
         finally:
             self._poses.close()
+            self._flush_solver(last_t)
             self._rec_q.put(None)
+
+    def _flush_solver(self, last_t: float) -> None:
+        """The poses a smoothing lag still holds, into the recordings (oldest first)."""
+        flush = getattr(self.solver, "flush", None)
+        if flush is None:
+            return
+        try:
+            poses = flush()
+        except Exception as exc:
+            self.telemetry.count("solve_errors")
+            log.warning("solver failed to flush its last frames (%s); they are not recorded", exc)
+            return
+        if not self.recorders:
+            return
+        for pose in poses:
+            if pose.t < last_t:
+                pose.t = last_t
+            last_t = pose.t
+            self._rec_q.put(("pose", pose))
 
     def _send_loop(self) -> None:
         tel = self.telemetry

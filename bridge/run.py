@@ -29,7 +29,7 @@ from bridge.recorders import make_recorders
 from bridge.telemetry import Telemetry
 from core.frames import vrm1_to_mediapipe
 from core.landmarks import COUNT, LandmarkFrame
-from core.solver import Solver, SolverConfig
+from core.solver import MAX_SMOOTHING_LAG, Solver, SolverConfig
 from protocols import FormatError
 from protocols.pose_file import PoseHeader
 
@@ -50,7 +50,13 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
       help="record to .landmarks.jsonl, .pose.jsonl, .vrma, .vrm or .bvh (repeatable)")
     a("--avatar", metavar="FILE.vrm", help="the avatar to solve for and show (default: the bundled mannequin)")
     a("--mirror", action="store_true", default=None, help="the avatar mirrors the person")
-    a("--no-smoothing", action="store_true", default=None, help="turn every temporal filter off")
+    a("--smoothing", metavar="{live,off}",
+      help="live: a causal filter on the landmarks (default); off: none (offline needs a whole clip: "
+           "posebridge convert)")
+    a("--no-smoothing", action="store_true", default=None, help="the same as --smoothing off")
+    a("--smoothing-lag", type=int, metavar="N", help="live: N frames of fixed lag, smoother, N frames later "
+                                                     f"(0–{MAX_SMOOTHING_LAG}, default 0)")
+    a("--smoothing-strength", type=float, metavar="X", help="lower = smoother, more lag (default 1.0)")
     a("--loop", action="store_true", default=None, help="restart a video or landmark file at its end")
     a("--speed", type=float, metavar="X", help="replay speed of files (default 1.0)")
     a("--fps", type=float, help="camera/image rate, or the timing of a JSON landmark array")
@@ -85,9 +91,38 @@ def _setup_logging() -> None:
     logger.setLevel(logging.INFO)
 
 
+#: ``run`` smooths once, in the solver: the estimator's own MediaPipe landmark filter would add its
+#: lag in front of the solver's filter (issue 11), so it is off here.
+ESTIMATOR_SMOOTHING = False
+
+#: The smoothing modes ``run`` takes: "offline" sees the future, so it needs a whole clip.
+RUN_SMOOTHING_MODES = ("live", "off")
+
+
+def solver_config(s: cfgmod.RunSettings) -> SolverConfig:
+    """The solver settings ``run`` uses; UserError (one line) for bad smoothing values."""
+    mode = "off" if s.no_smoothing else s.smoothing
+    if mode == "offline":
+        raise UserError("--smoothing offline needs the whole clip at once: use it with posebridge convert "
+                        "(run takes live or off)")
+    if mode not in RUN_SMOOTHING_MODES:
+        raise UserError(f"--smoothing {mode!r}: choose live or off")
+    try:
+        return SolverConfig(mirror=s.mirror, smoothing=mode, smoothing_lag=s.smoothing_lag,
+                            smoothing_strength=s.smoothing_strength)
+    except ValueError as exc:
+        raise UserError(str(exc)) from None
+
+
+def smoothing_report(cfg: SolverConfig) -> dict:
+    """The ``"smoothing"`` object of the hello message and ``/status``: mode, lag (frames),
+    strength (the process-noise scale)."""
+    return {"mode": cfg.smoothing, "lag": cfg.smoothing_lag, "strength": cfg.smoothing_strength}
+
+
 def _estimator(s: cfgmod.RunSettings, what: str):
     try:
-        return src.load_estimator(s.mode, s.threads, s.provider, smooth=not s.no_smoothing)
+        return src.load_estimator(s.mode, s.threads, s.provider, smooth=ESTIMATOR_SMOOTHING)
     except src.SourceUnavailable as exc:
         raise UserError(f"cannot run {what}: {exc}") from None
 
@@ -99,7 +134,7 @@ def choose_source(s: cfgmod.RunSettings):
         ok, why = src.probe_camera(0, s.fps)
         if ok:
             try:
-                est = src.load_estimator(s.mode, s.threads, s.provider, smooth=not s.no_smoothing)
+                est = src.load_estimator(s.mode, s.threads, s.provider, smooth=ESTIMATOR_SMOOTHING)
                 return src.ImageSource("camera:0", s.fps), est, s.loop, "camera 0 (live)"
             except src.SourceUnavailable as exc:
                 why = str(exc)
@@ -189,6 +224,7 @@ def run_main(args: argparse.Namespace) -> int:
     if s.no_vmc:
         vmc_targets = []
     ws_host, ws_port = parse_endpoint(s.ws, "--ws", allow_zero=True)
+    solver_cfg = solver_config(s)   # before any source opens: a bad setting fails at once
 
     skeleton, avatar = resolve(s.avatar)
     label = "default" if s.avatar is None else Path(s.avatar).name
@@ -202,9 +238,9 @@ def run_main(args: argparse.Namespace) -> int:
             raise UserError(f"--record {rec}: that is the source being replayed; record to another file")
     recorders: list = []
     telemetry = Telemetry()
-    solver_config = SolverConfig(mirror=s.mirror, smoothing=not s.no_smoothing)
-    warm_up(skeleton, solver_config)
-    solver = Solver(skeleton, solver_config)
+    telemetry.set_info(smoothing=smoothing_report(solver_cfg))
+    warm_up(skeleton, solver_cfg)
+    solver = Solver(skeleton, solver_cfg)
     outputs, closers = [], []
     try:
         if vmc_targets:
@@ -219,6 +255,7 @@ def run_main(args: argparse.Namespace) -> int:
             # The viewer applies hips motion relative to the solver's rest hips (another avatar
             # height must not float or sink).
             hello["hips_rest"] = skeleton.rest[skeleton.index["hips"]].tolist()
+            hello["smoothing"] = smoothing_report(solver_cfg)
             ws = _open_ws(s, ws_host, ws_port, hello,
                           lambda: {**telemetry.snapshot(), **vmc_status()})
             outputs.append(FnOutput("ws", ws.publish))
@@ -275,6 +312,7 @@ def warm_up(skeleton, solver_config: SolverConfig) -> None:
     scratch = Solver(skeleton, solver_config)
     for i in range(3):
         scratch.solve(LandmarkFrame(i / 30.0, rows.copy(), None))
+    scratch.flush()   # with a smoothing lag, the end-of-stream path too
 
 
 #: Outputs get this long to close after the recordings are final; the stop must stay within 2 s.

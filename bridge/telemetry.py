@@ -11,6 +11,10 @@ Latencies are wall-clock milliseconds measured with ``time.perf_counter``:
   of a camera read) to the end of its send — every queue wait included. This is the end-to-end
   latency the targets are stated in.
 
+Counters are faults and drops, plus ``held``: frames whose pose a fixed smoothing lag holds back
+(it comes out with a later frame; not a drop, not a fault). ``info`` carries descriptive state:
+the source, the outputs, and ``smoothing`` (``{"mode", "lag", "strength"}``, set by ``run``).
+
 Rates (``fps``) are events per second over the last :data:`WINDOW_S` seconds. Everything is
 thread-safe; :meth:`Telemetry.snapshot` is what the WebSocket hello/status messages and HTTP
 ``/status`` carry.
@@ -25,6 +29,8 @@ import numpy as np
 
 STAGES: tuple[str, ...] = ("capture", "inference", "solve", "send", "capture_to_send")
 RATES: tuple[str, ...] = ("captured", "inferred", "solved", "sent")
+#: Counters that are neither faults nor drops, left out of the log line's fault list.
+NOT_FAULTS: tuple[str, ...] = ("held",)
 #: Seconds of history used for rates and latency statistics.
 WINDOW_S = 5.0
 _MAX_SAMPLES = 1024
@@ -105,7 +111,7 @@ class Telemetry:
             if stage in lat:
                 parts.append(f"{stage} {lat[stage]['median']:.2f} ms")
         c = s["counters"]
-        faults = [f"{k} {v}" for k, v in sorted(c.items()) if k not in RATES and v]
+        faults = [f"{k} {v}" for k, v in sorted(c.items()) if k not in RATES and k not in NOT_FAULTS and v]
         if s.get("source_state") not in (None, "running"):
             faults.insert(0, f"source {s['source_state']}")
         return ", ".join(parts) + (f" | {', '.join(faults)}" if faults else "")

@@ -3,7 +3,9 @@
 - ``hello``: sent first on every connection — the pose file header (``PoseHeader.to_json()``:
   format, version, space "vrm1-normalized", mirror, avatar) plus ``"type": "hello"`` and any
   optional extra keys (telemetry, ``hips_rest`` = the solver skeleton's rest hips position in
-  VRM1 normalized metres, which lets a viewer showing another avatar apply hips *motion*).
+  VRM1 normalized metres, which lets a viewer showing another avatar apply hips *motion*;
+  ``smoothing`` = ``{"mode": "live" | "off", "lag": frames, "strength": process-noise scale}``, the
+  solver's filter settings, which ``/status`` carries too).
 - ``pose``: one frame object exactly as a ``*.pose.jsonl`` line (``pose_to_json``: VRM1 normalized
   local rotations ``[x, y, z, w]``, hips position in metres, t in seconds) plus ``"type": "pose"``.
 """
