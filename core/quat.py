@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
 _EPS = 1e-12
@@ -241,17 +242,44 @@ def make_continuous(q: np.ndarray, prev: np.ndarray | None = None) -> np.ndarray
 
 
 # ---------------------------------------------------------------------------------------------
-# Component form. The same formulas on quaternions held as tuples of components, each component a
-# float (the one-frame live path: plain Python arithmetic, no per-call array overhead) or an array
-# (the batch path: one pass per formula over many frames and bones). ``m`` supplies the few
-# functions that differ between the two: ``SCALAR`` or ``ARRAY``.
+# Scalar form, for the solver's compiled per-frame step (``core.solver``): quaternions and vectors
+# as tuples of floats ``(x, y, z, w)`` / ``(x, y, z)``, compiled by numba (plain Python with
+# ``NUMBA_DISABLE_JIT=1``: the same numbers).
 
-class _Ops:
-    def __init__(self, **fns):
-        self.__dict__.update(fns)
+@njit(cache=True)
+def mul_parts(a, b):
+    """``a ⊗ b`` on component tuples ``(x, y, z, w)``."""
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return (aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz)
 
 
-def _from_matrix_scalar(m00, m01, m02, m10, m11, m12, m20, m21, m22):
+@njit(cache=True)
+def conj_mul_parts(a, b):
+    """``a⁻¹ ⊗ b`` on component tuples (unit ``a``)."""
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return (aw * bx - ax * bw - ay * bz + az * by, aw * by + ax * bz - ay * bw - az * bx,
+            aw * bz - ax * by + ay * bx - az * bw, aw * bw + ax * bx + ay * by + az * bz)
+
+
+@njit(cache=True)
+def rotate_parts(q, v):
+    """Vector ``v`` rotated by unit quaternion ``q``, both component tuples."""
+    x, y, z, w = q
+    vx, vy, vz = v
+    tx, ty, tz = 2.0 * (y * vz - z * vy), 2.0 * (z * vx - x * vz), 2.0 * (x * vy - y * vx)
+    return (vx + w * tx + y * tz - z * ty, vy + w * ty + z * tx - x * tz, vz + w * tz + x * ty - y * tx)
+
+
+@njit(cache=True)
+def from_matrix_parts(m00, m01, m02, m10, m11, m12, m20, m21, m22):
+    """A rotation matrix's entries → unit quaternion components (w ≥ 0).
+
+    For turns under 120° (w > ½) x, y, z come from the antisymmetric part divided by 4w, exact to
+    rounding; beyond, as :func:`from_matrix`, from the diagonal with the antisymmetric part's sign.
+    """
     w = 0.5 * math.sqrt(max(1.0 + m00 + m11 + m22, 0.0))
     if w > 0.5:
         k = 0.25 / w
@@ -261,75 +289,29 @@ def _from_matrix_scalar(m00, m01, m02, m10, m11, m12, m20, m21, m22):
             0.5 * math.copysign(math.sqrt(max(1.0 - m00 - m11 + m22, 0.0)), m10 - m01), w)
 
 
-def _from_matrix_array(m00, m01, m02, m10, m11, m12, m20, m21, m22):
-    w = 0.5 * np.sqrt(np.maximum(1.0 + m00 + m11 + m22, 0.0))
-    k = 0.25 / np.maximum(w, 0.5)
-    big = w > 0.5
-    return (np.where(big, (m21 - m12) * k, 0.5 * np.copysign(np.sqrt(np.maximum(1.0 + m00 - m11 - m22, 0.0)), m21 - m12)),
-            np.where(big, (m02 - m20) * k, 0.5 * np.copysign(np.sqrt(np.maximum(1.0 - m00 + m11 - m22, 0.0)), m02 - m20)),
-            np.where(big, (m10 - m01) * k, 0.5 * np.copysign(np.sqrt(np.maximum(1.0 - m00 - m11 + m22, 0.0)), m10 - m01)),
-            w)
-
-
-SCALAR = _Ops(sqrt=math.sqrt, atan2=math.atan2, sin=math.sin, cos=math.cos, copysign=math.copysign,
-              maximum=max, minimum=min, where=lambda c, a, b: a if c else b, from_matrix=_from_matrix_scalar)
-ARRAY = _Ops(sqrt=np.sqrt, atan2=np.arctan2, sin=np.sin, cos=np.cos, copysign=np.copysign,
-             maximum=np.maximum, minimum=np.minimum, where=np.where, from_matrix=_from_matrix_array)
-
-
-def mul_parts(a, b):
-    """``a ⊗ b`` on component tuples ``(x, y, z, w)``."""
-    ax, ay, az, aw = a
-    bx, by, bz, bw = b
-    return (aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz)
-
-
-def conj_mul_parts(a, b):
-    """``a⁻¹ ⊗ b`` on component tuples (unit ``a``)."""
-    ax, ay, az, aw = a
-    bx, by, bz, bw = b
-    return (aw * bx - ax * bw - ay * bz + az * by, aw * by + ax * bz - ay * bw - az * bx,
-            aw * bz - ax * by + ay * bx - az * bw, aw * bw + ax * bx + ay * by + az * bz)
-
-
-def rotate_parts(q, v):
-    """Vector ``v`` rotated by unit quaternion ``q``, both component tuples."""
-    x, y, z, w = q
-    vx, vy, vz = v
-    tx, ty, tz = 2.0 * (y * vz - z * vy), 2.0 * (z * vx - x * vz), 2.0 * (x * vy - y * vx)
-    return (vx + w * tx + y * tz - z * ty, vy + w * ty + z * tx - x * tz, vz + w * tz + x * ty - y * tx)
-
-
-def from_matrix_parts(m00, m01, m02, m10, m11, m12, m20, m21, m22, m):
-    """A rotation matrix's entries → unit quaternion components (w ≥ 0).
-
-    For turns under 120° (w > ½) x, y, z come from the antisymmetric part divided by 4w, exact to
-    rounding; beyond, as :func:`from_matrix`, from the diagonal with the antisymmetric part's sign.
-    (``SCALAR`` branches, ``ARRAY`` selects: the same numbers.)
-    """
-    return m.from_matrix(m00, m01, m02, m10, m11, m12, m20, m21, m22)
-
-
-def power_parts(q, t, m):
+@njit(cache=True)
+def power_parts(q, t):
     """``q^t`` (as :func:`power`) on component tuples of a unit quaternion."""
     x, y, z, w = q
-    sg = m.copysign(1.0, w)
+    sg = math.copysign(1.0, w)
     x, y, z, w = x * sg, y * sg, z * sg, w * sg
-    s = m.sqrt(x * x + y * y + z * z)
-    half = m.atan2(s, w) * t
-    k = m.sin(half) / m.maximum(s, _EPS)
-    return (x * k, y * k, z * k, m.cos(half))
+    s = math.sqrt(x * x + y * y + z * z)
+    half = math.atan2(s, w) * t
+    k = math.sin(half) / max(s, _EPS)
+    return (x * k, y * k, z * k, math.cos(half))
 
 
-def twist_parts(q, axis, m):
+@njit(cache=True)
+def twist_parts(q, axis):
     """``(twist, swing)`` with ``q = twist ⊗ swing`` (as :func:`swing_twist`), component tuples."""
     x, y, z, w = q
     ax, ay, az = axis
     d = x * ax + y * ay + z * az
     tx, ty, tz = d * ax, d * ay, d * az
-    n = m.sqrt(tx * tx + ty * ty + tz * tz + w * w)
-    ok = (n >= 1e-9) * 1.0
-    k = ok / m.maximum(n, _EPS)
-    tw = (tx * k, ty * k, tz * k, w * k + (1.0 - ok))
+    n = math.sqrt(tx * tx + ty * ty + tz * tz + w * w)
+    if n < 1e-9:
+        tw = (0.0, 0.0, 0.0, 1.0)
+    else:
+        k = 1.0 / n
+        tw = (tx * k, ty * k, tz * k, w * k)
     return tw, conj_mul_parts(tw, q)

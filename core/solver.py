@@ -1,9 +1,9 @@
 """BlazePose landmarks → local rotations of VRM normalized bones.
 
-Frames: landmarks arrive in MediaPipe world (metres, y down) and are read in VRM1 normalized space
-(``(x, −y, −z)``, see ``core.frames``; the sign and the mirror's left/right swap are folded into the
-landmark weights below). Every bone rotation is in VRM1 normalized space; outputs are *local*
-rotations (relative to the parent normalized bone, identity = T-pose).
+Frames: landmarks arrive in MediaPipe world (metres, y down, origin at mid-hip) and are read in VRM1
+normalized space (``(x, −y, −z)``, see ``core.frames``; the signs and the mirror's left/right swap
+are folded into the landmark weights below). Every bone rotation is in VRM1 normalized space;
+outputs are *local* rotations (relative to the parent normalized bone, identity = T-pose).
 
 Method (two vectors, done right): a basis built from two landmark vectors is an absolute frame,
 so a bone's world rotation is ``B(now) · B(rest)⁻¹`` with ``B(rest)`` the same construction on the
@@ -22,52 +22,57 @@ avatar's rest landmarks (``Skeleton.markers``); ``q_local = q_parent_world⁻¹ 
   bone's swing from its rest direction (no twist), which stays defined for an arm hanging straight.
 - Low visibility: a bone holds its last good local rotation, then eases to rest.
 - Quaternion signs are continuous over time (dot ≥ 0 with the previous frame).
+- Smoothing: one filter stage, on the landmarks before the solve (``core.filters``: a
+  constant-velocity Kalman filter per coordinate, measurement noise per landmark class and raised
+  at low visibility); live it is causal (optionally with a fixed lag of a few frames), offline a
+  forward–backward smoother over the whole clip.
 
-Two paths, one set of formulas. The per-frame geometry is written once, on vectors and
-quaternions held as tuples of components (``core.quat`` "component form") and traced once per
-avatar into straight-line kernels (``core.kernel``, the rest constants folded in): the live path
-(``Solver.solve``) runs them on Python floats, one frame at a time, which costs no per-call array
-overhead; the batch path (``Solver.solve_rows``) runs the very same traces on arrays of thousands
-of frames, one ufunc per step into kept buffers. What carries from frame to frame (the One Euro
-filter, the roll, holds, signs) is a step on the live path and its closed form on the batch path
-(``core.filters``); ``tests/test_solver.py`` checks that both give the same numbers.
+One per-frame step, written once: :func:`_step` takes one frame's landmarks and the solver's state
+and writes that frame's rotations; it is plain numeric Python compiled by numba (the same numbers
+uncompiled, ``NUMBA_DISABLE_JIT=1``). The live path (``Solver.solve``) calls it once per frame;
+the batch path (``Solver.solve_rows``) is a compiled loop over the same step. Constants and state
+are flat float/int arrays with named offsets (``_Layout``), so one call passes a handful of arrays.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from itertools import chain
 
 import numpy as np
+from numba import njit
 
+from core import filters
 from core import landmarks as L
-from core import quat
-from core.filters import OneEuroFilter, linear_recurrence
-from core.kernel import TRACE, trace
+from core.bones import SOLVED
 from core.landmarks import MIRROR, LandmarkFrame
 from core.pose import Pose
+from core.quat import (conj_mul_parts, from_matrix_parts, mul_parts, power_parts, rotate_parts,
+                       twist_parts)
 from core.skeleton import Skeleton
 
-SCALAR, ARRAY = quat.SCALAR, quat.ARRAY
-
-#: Most frames per pass of the batch path (passes are made about equal): large enough to amortise
-#: each array call, small enough for the kernels' buffers to stay near the cache (measured by
-#: ``posebridge bench solver``: 4096–8192 within a few per cent, 2048 ~8 % slower).
-BATCH_CHUNK = 8192
-FILTER_CHUNK = 4096     # the One Euro filter's passes (it touches every landmark coordinate)
+#: The smoothing modes (``SolverConfig.smoothing``): a causal filter for live use, a forward–backward
+#: smoother over a whole clip, or none.
+SMOOTHING_MODES = ("live", "offline", "off")
+MAX_SMOOTHING_LAG = 3
 
 
 @dataclass
 class SolverConfig:
-    """Solver settings. Angles in degrees, times in seconds."""
+    """Solver settings. Angles in degrees, times in seconds.
+
+    smoothing: ``"live"`` (causal constant-velocity Kalman filter on the landmarks), ``"offline"``
+    (the same model smoothed forward and backward over the whole sequence: batch only, it sees the
+    future; a live ``solve`` then runs as ``"live"``), ``"off"``. ``True``/``False`` are read as
+    ``"live"``/``"off"``.
+    smoothing_lag: live only, 0–3 frames of fixed lag (each frame's pose comes out that many
+    frames later, smoothed with what followed it).
+    smoothing_strength: scales the filter's process noise: lower = smoother, more lag.
+    """
 
     mirror: bool = False
-    smoothing: bool = True
-    # One Euro on the world landmarks. MediaPipe smooths its own output with (0.1 Hz, 40); on raw
-    # landmarks with ~2 cm noise (0.5 Hz, 5) halves the jitter for little lag (tests/test_solver.py).
-    min_cutoff: float = 0.5
-    beta: float = 5.0
-    d_cutoff: float = 1.0
+    smoothing: str = "live"
+    smoothing_lag: int = 0
+    smoothing_strength: float = 1.0
     grounding: bool = True    # lowest foot on y = 0
     visibility_threshold: float = 0.5
     hold_seconds: float = 0.5     # low visibility: hold the last good rotation this long…
@@ -78,21 +83,131 @@ class SolverConfig:
     leg_roll_blend_deg: tuple[float, float] = (3.0, 12.0)
     elbow_max_deg: float = 160.0
     knee_max_deg: float = 160.0
+    # A nearly straight arm whose bend points against its last roll is hyperextended up to this
+    # (real elbows bend backward by up to about 15°), not turned over.
+    elbow_hyperextension_deg: float = 15.0
     neck_share: float = 0.4
     foot_roll_weight: float = 0.25  # per frame, how fast a straight leg's roll follows its foot
 
+    def __post_init__(self) -> None:
+        if self.smoothing is True or self.smoothing is False:
+            self.smoothing = "live" if self.smoothing else "off"
+        if self.smoothing not in SMOOTHING_MODES:
+            raise ValueError(f"smoothing must be one of {', '.join(SMOOTHING_MODES)}, not {self.smoothing!r}")
+        lag = self.smoothing_lag
+        if isinstance(lag, bool) or not isinstance(lag, (int, np.integer)) or not 0 <= lag <= MAX_SMOOTHING_LAG:
+            raise ValueError(f"smoothing lag must be a whole number of frames from 0 to {MAX_SMOOTHING_LAG}, not {lag!r}")
+        self.smoothing_lag = int(lag)
+        x = self.smoothing_strength
+        if isinstance(x, bool) or not isinstance(x, (int, float, np.floating)) or not (math.isfinite(x) and x > 0):
+            raise ValueError(f"smoothing strength must be a number above 0, not {x!r}")
+        self.smoothing_strength = float(x)
+
+    @property
+    def smoothed(self) -> bool:
+        return self.smoothing != "off"
+
 
 # ---------------------------------------------------------------------------------------------
-# Landmark vectors. Every vector a basis or a limb needs is a fixed linear combination of the 33
-# points, so one matrix product (``weights @ points``) makes them all, live or batch.
+# Flat layouts: the step's constants and state as a few arrays with named offsets (numba reads
+# module-level ints as compile-time constants).
 
-def _combo(*terms: tuple[float, int]) -> np.ndarray:
-    """A row of landmark weights: ``sum(w · p[i])`` as a (33,) vector."""
-    row = np.zeros(L.COUNT)
-    for w, i in terms:
-        row[i] += w
-    return row
+class _Layout:
+    """Consecutive named blocks of a flat array: ``add(name, size)`` returns the block's offset."""
 
+    def __init__(self) -> None:
+        self.size = 0
+
+    def add(self, size: int) -> int:
+        off, self.size = self.size, self.size + size
+        return off
+
+
+B_MAX = len(SOLVED)     # bones a skeleton can have in the solve (22)
+N_VEC = 26              # landmark vectors (see _vector_terms)
+N_TERMS = 6             # most landmarks in one vector
+N_GATE = 10             # most landmarks one bone's rotation needs
+
+#: Landmark vectors: rows 0–6 the primary vectors of the hips, torso top, head, hands, feet bases,
+#: 7–13 their secondary vectors, 14–17 upper limb bones (joint a→b), 18–21 lower limb bones (b→c),
+#: 22–25 the heels and toes relative to the mid-hip (grounding).
+V_PRIM, V_SEC, V_UPPER, V_LOWER, V_FEET = 0, 7, 14, 18, 22
+#: Bases (world rotations) in the order of their primary vectors.
+Q_HIPS, Q_TOP, Q_HEAD, Q_HAND, Q_FOOT = 0, 1, 2, 3, 5     # hands 3, 4 (left, right); feet 5, 6
+
+_f = _Layout()      # rig constants, float64
+F_VEC_W = _f.add(N_VEC * N_TERMS)       # weight of each term of each vector
+F_SIGN = _f.add(3)                      # MediaPipe → VRM1 sign per axis (x flips too when mirrored)
+F_BASIS_R = _f.add(7 * 9)               # rest frames of the 7 bases, nine entries column by column
+F_LIMB_R = _f.add(4 * 9)                # upper bone's rest frame (u0, hinge, u0 × hinge)
+F_LIMB_G = _f.add(4 * 3)                # Rᵀ (hinge × f0): hinge angle = atan2(G·d, F·d)
+F_LIMB_F = _f.add(4 * 3)                # Rᵀ f0
+F_LIMB_HINGE = _f.add(4 * 3)            # the lower bone's hinge axis
+F_LIMB_REF = _f.add(4 * 3)              # rest hinge axis (first-frame roll, knee flips, foot's pull)
+F_LIMB_ALT = _f.add(4 * 3)              # u0 × ref (roll for a bone turned back against its rest)
+F_LIMB_U0 = _f.add(4 * 3)               # rest direction of the upper bone
+F_LIMB_F0 = _f.add(4 * 3)               # rest direction of the lower bone
+F_LIMB_LO = _f.add(4)                   # roll blend start, as the sine of the flexion
+F_LIMB_INV_SPAN = _f.add(4)             # 1 / the blend's width (sines)
+F_LIMB_MAX = _f.add(4)                  # hinge maximum (radians)
+F_LIMB_KNEE = _f.add(4)                 # 1.0 for knees (no 180° thigh roll), else 0.0
+F_REST_X = _f.add(L.COUNT * 3)          # the input the rest pose gives (MediaPipe axes)
+F_SIGMA = _f.add(L.COUNT)               # measurement noise per landmark (metres, per axis)
+F_Q = _f.add(3 * L.COUNT)               # process noise per coordinate (m²/s³)
+F_LEG_CHAIN = _f.add(1)                 # the avatar's hip→knee→ankle length
+F_GROUND_OFFSET = _f.add(1)             # rest height of the foot landmarks
+F_REST_HIPS = _f.add(3)                 # rest hips position
+F_ABOVE = _f.add(3)                     # hips bone above the hip joints' midpoint
+F_EXP = _f.add(3)                       # shares: each spine bone, neck, head
+F_FOOT_ROLL_W = _f.add(1)
+F_HYPER = _f.add(1)                     # sine of the most an elbow bends backward
+F_VIS_THR = _f.add(1)
+F_HOLD = _f.add(1)
+F_EASE = _f.add(1)                      # hold + ease: the end of the ease
+F_MAX_COORD = _f.add(1)                 # coordinates beyond this (metres from mid-hip): no person
+F_SIZE = _f.size
+
+_i = _Layout()      # rig constants, int64
+I_VEC_LM = _i.add(N_VEC * N_TERMS)      # landmark of each term (raw MediaPipe index; −1 none)
+I_B = _i.add(1)                         # bones in the skeleton
+I_GROUNDING = _i.add(1)
+I_FILTER = _i.add(1)                    # 1: the step runs the live filter
+I_LAG = _i.add(1)                       # fixed lag (frames)
+I_TORSO = _i.add(3)                     # spine, chest, upperChest (−1: absent)
+I_NECK = _i.add(1)                      # −1: absent
+I_HEAD = _i.add(1)
+I_LIMB_BONES = _i.add(4 * 3)            # upper, lower, end bone of each limb
+I_LIMB_VIS = _i.add(4 * 3)              # its joints' landmarks a, b, c (raw)
+I_FOOT_VIS = _i.add(4)                  # heels and toes (raw), left heel, left toe, right…
+I_GATE = _i.add(B_MAX * N_GATE)         # landmarks each bone's rotation needs (−1 pad)
+I_SIZE = _i.size
+
+_s = _Layout()      # state, float64
+S_HAVE_PREV = _s.add(1)                 # 1.0 once a frame set the limbs' directions and rolls
+S_HAVE_OUT = _s.add(1)                  # 1.0 once a frame was output (sign continuity)
+S_HAVE_X = _s.add(1)                    # 1.0 once a tracked input was seen
+S_HIPS_Y = _s.add(1)                    # last grounded hips height…
+S_T_HIPS = _s.add(1)                    # …and its time
+S_PREV_U = _s.add(4 * 3)                # last upper-bone directions
+S_ROLL = _s.add(4 * 3)                  # roll references (world, ⊥ the bone)
+S_LAST_GOOD = _s.add(B_MAX * 4)         # last well-seen local rotations…
+S_T_GOOD = _s.add(B_MAX)                # …and their times
+S_PREV_OUT = _s.add(B_MAX * 4)          # last output
+S_LAST_X = _s.add(L.COUNT * 3)          # last tracked (filtered) input, MediaPipe axes
+S_LAST_T = _s.add(1)                    # the last pushed frame's time (the filter's dt)
+#: The frames a fixed lag holds: time, tracked, and which landmarks were seen, per slot.
+RING_T, RING_TRACKED, RING_SEEN = 0, 1, 2
+RING_LEN = 2 + L.COUNT
+S_RING = _s.add((MAX_SMOOTHING_LAG + 1) * RING_LEN)
+S_SIZE = _s.size
+
+#: Cosine below which a bone counts as reversed between two frames (over ~179.2°): the minimal
+#: rotation that carries the roll is then ill-defined.
+_REVERSED = -0.9999
+
+
+# ---------------------------------------------------------------------------------------------
+# Landmark vectors. Every vector a basis or a limb needs is a fixed combination of a few points.
 
 #: Limbs: (side, upper, lower, end bone, joints a→b→c, hinge axis at rest).
 _LIMBS = (
@@ -104,197 +219,461 @@ _LIMBS = (
 _FEET = (L.LEFT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_HEEL, L.RIGHT_FOOT_INDEX)
 
 
-def _vector_weights() -> np.ndarray:
-    """``(26, 33)``: every landmark vector the solver uses, as a linear map of the 33 points.
-
-    Rows 0–6: primary vectors of the hips, torso top, head, hands, feet bases; 7–13 their secondary
-    vectors; 14–17 upper limb bones (joint a→b); 18–21 lower limb bones (b→c); 22–25 the heels and
-    toes relative to the mid-hip (grounding).
-    """
+def _vector_terms() -> list[list[tuple[float, int]]]:
+    """The 26 landmark vectors (rows as listed at ``V_PRIM``…), each as ``(weight, landmark)``
+    terms: ``v = Σ w · p[i]``."""
     h, s_ = 0.5, 1.0 / 3.0
-    up = _combo((h, L.LEFT_SHOULDER), (h, L.RIGHT_SHOULDER), (-h, L.LEFT_HIP), (-h, L.RIGHT_HIP))
-    prim = [_combo((1, L.LEFT_HIP), (-1, L.RIGHT_HIP)), _combo((1, L.LEFT_SHOULDER), (-1, L.RIGHT_SHOULDER)),
-            _combo((1, L.LEFT_EAR), (-1, L.RIGHT_EAR))]
-    sec = [up, up, _combo((s_, L.NOSE), (s_, L.LEFT_EYE), (s_, L.RIGHT_EYE), (-h, L.LEFT_EAR), (-h, L.RIGHT_EAR))]
+    up = [(h, L.LEFT_SHOULDER), (h, L.RIGHT_SHOULDER), (-h, L.LEFT_HIP), (-h, L.RIGHT_HIP)]
+    prim = [[(1, L.LEFT_HIP), (-1, L.RIGHT_HIP)], [(1, L.LEFT_SHOULDER), (-1, L.RIGHT_SHOULDER)],
+            [(1, L.LEFT_EAR), (-1, L.RIGHT_EAR)]]
+    sec = [up, up, [(s_, L.NOSE), (s_, L.LEFT_EYE), (s_, L.RIGHT_EYE), (-h, L.LEFT_EAR), (-h, L.RIGHT_EAR)]]
     for w, i, k in ((L.LEFT_WRIST, L.LEFT_INDEX, L.LEFT_PINKY), (L.RIGHT_WRIST, L.RIGHT_INDEX, L.RIGHT_PINKY)):
-        prim.append(_combo((h, i), (h, k), (-1, w)))
-        sec.append(_combo((1, i), (-1, k)))
+        prim.append([(h, i), (h, k), (-1, w)])
+        sec.append([(1, i), (-1, k)])
     for a, hl, t in ((L.LEFT_ANKLE, L.LEFT_HEEL, L.LEFT_FOOT_INDEX), (L.RIGHT_ANKLE, L.RIGHT_HEEL, L.RIGHT_FOOT_INDEX)):
-        prim.append(_combo((1, t), (-1, hl)))
-        sec.append(_combo((1, a), (-1, hl)))
-    upper = [_combo((1, b), (-1, a)) for _, _, _, _, (a, b, _), _ in _LIMBS]
-    lower = [_combo((1, c), (-1, b)) for _, _, _, _, (_, b, c), _ in _LIMBS]
-    feet = [_combo((1, f), (-h, L.LEFT_HIP), (-h, L.RIGHT_HIP)) for f in _FEET]
-    return np.stack(prim + sec + upper + lower + feet)
+        prim.append([(1, t), (-1, hl)])
+        sec.append([(1, a), (-1, hl)])
+    upper = [[(1, b), (-1, a)] for _, _, _, _, (a, b, _), _ in _LIMBS]
+    lower = [[(1, c), (-1, b)] for _, _, _, _, (_, b, c), _ in _LIMBS]
+    feet = [[(1, f), (-h, L.LEFT_HIP), (-h, L.RIGHT_HIP)] for f in _FEET]
+    return prim + sec + upper + lower + feet
 
 
-_WEIGHTS = _vector_weights()
-_ZERO = (0.0, 0.0, 0.0)
-#: Cosine below which a bone counts as reversed between two frames (over ~179.2°): the minimal
-#: rotation that carries the roll is then ill-defined.
-_REVERSED = -0.9999
+_TERMS = _vector_terms()
+
+#: Measurement noise of MediaPipe's world landmarks, per axis (metres): the robust second-difference
+#: noise of its IMAGE-mode output on real footage (issue 11): face, body joints, hand points, feet.
+NOISE_FACE, NOISE_BODY, NOISE_HAND, NOISE_FOOT = 0.006, 0.008, 0.015, 0.010
+#: Process noise (white acceleration, m²/s³) at strength 1, per landmark class: what fast dance
+#: needs (tuned on mocap, see README); hands and feet move fastest.
+MOTION_BODY, MOTION_HAND, MOTION_FOOT = 6.0, 12.0, 8.0
+
+
+def landmark_noise() -> tuple[np.ndarray, np.ndarray]:
+    """Per landmark: measurement noise σ (metres, per axis) and process noise q (m²/s³)."""
+    sigma = np.full(L.COUNT, NOISE_BODY)
+    q = np.full(L.COUNT, MOTION_BODY)
+    sigma[:L.MOUTH_RIGHT + 1] = NOISE_FACE
+    sigma[L.LEFT_PINKY:L.RIGHT_THUMB + 1] = NOISE_HAND
+    q[L.LEFT_WRIST:L.RIGHT_THUMB + 1] = MOTION_HAND
+    sigma[L.LEFT_HEEL:] = NOISE_FOOT
+    q[L.LEFT_ANKLE:] = MOTION_FOOT
+    return sigma, q
 
 
 # ---------------------------------------------------------------------------------------------
-# Per-frame geometry, component form: each vector a tuple (x, y, z), each quaternion (x, y, z, w),
-# each component a float (live) or an array (batch); ``m`` is ``SCALAR`` or ``ARRAY``.
+# Per-frame geometry on tuples of floats (compiled).
 
-def _ease(x, lo: float, hi: float, m):
-    """Smoothstep: 0 below ``lo``, 1 above ``hi``."""
-    v = m.minimum(m.maximum((x - lo) / (hi - lo), 0.0), 1.0)
-    return v * v * (3.0 - 2.0 * v)
+@njit(cache=True)
+def _v3(a, o):
+    return (a[o], a[o + 1], a[o + 2])
 
 
-def _unit_len(v, m):
-    x, y, z = v
-    n = m.sqrt(x * x + y * y + z * z)
-    k = 1.0 / (n + 1e-30)      # a zero vector stays zero (cheaper than a max on the live path)
-    return (x * k, y * k, z * k), n
+@njit(cache=True)
+def _put3(a, o, v):
+    a[o], a[o + 1], a[o + 2] = v[0], v[1], v[2]
 
 
-def _rotation(ax, ay, az, bx, by, bz, cx, cy, cz, R, m):
-    """The quaternion of ``B · Rᵀ``: B the frame with columns a, b, c, R a rest frame given as its
-    nine entries column by column."""
-    r1x, r1y, r1z, r2x, r2y, r2z, r3x, r3y, r3z = R
-    return m.from_matrix(
-        ax * r1x + bx * r2x + cx * r3x, ax * r1y + bx * r2y + cx * r3y, ax * r1z + bx * r2z + cx * r3z,
-        ay * r1x + by * r2x + cy * r3x, ay * r1y + by * r2y + cy * r3y, ay * r1z + by * r2z + cy * r3z,
-        az * r1x + bz * r2x + cz * r3x, az * r1y + bz * r2y + cz * r3y, az * r1z + bz * r2z + cz * r3z)
+@njit(cache=True)
+def _q4(a, o):
+    return (a[o], a[o + 1], a[o + 2], a[o + 3])
 
 
-def _frame(a, b, m):
-    """The orthonormal frame of two vectors, as its nine entries column by column:
-    e1 ∥ a, e2 ⊥ e1 toward b, e3 = e1 × e2."""
-    ax, ay, az = a
-    bx, by, bz = b
-    k = 1.0 / m.sqrt(ax * ax + ay * ay + az * az + 1e-60)
-    ax, ay, az = ax * k, ay * k, az * k
-    d = bx * ax + by * ay + bz * az
-    bx, by, bz = bx - d * ax, by - d * ay, bz - d * az
-    k = 1.0 / m.sqrt(bx * bx + by * by + bz * bz + 1e-60)
-    bx, by, bz = bx * k, by * k, bz * k
-    return ax, ay, az, bx, by, bz, ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+@njit(cache=True)
+def _put4(a, o, q):
+    a[o], a[o + 1], a[o + 2], a[o + 3] = q[0], q[1], q[2], q[3]
 
 
-def _basis(a, b, R, m):
-    """World rotation of a basis bone: the frame of landmark vectors a, b times the inverse of the
-    same frame at rest, ``R``."""
-    return _rotation(*_frame(a, b, m), R, m)
-
-
-def _transport(a, b, v, m):
-    """``v`` carried by the minimal rotation taking unit ``a`` to unit ``b``:
-    ``c·v + k × v + k (k·v) / (1 + c)`` with ``k = a × b``, ``c = a · b``."""
-    ax, ay, az = a
-    bx, by, bz = b
-    vx, vy, vz = v
-    kx, ky, kz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-    c = ax * bx + ay * by + az * bz
-    s = (kx * vx + ky * vy + kz * vz) / m.maximum(1.0 + c, 1e-6)
-    return (c * vx + ky * vz - kz * vy + kx * s, c * vy + kz * vx - kx * vz + ky * s,
-            c * vz + kx * vy - ky * vx + kz * s)
-
-
-def _perp(v, u):
-    """``v`` without its component along unit ``u``."""
-    d = v[0] * u[0] + v[1] * u[1] + v[2] * u[2]
-    return (v[0] - d * u[0], v[1] - d * u[1], v[2] - d * u[2])
-
-
+@njit(cache=True)
 def _dot(a, b):
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-def _carried_roll(pu, u, roll, carry, b, m):
-    """A limb's roll reference for this frame (⊥ unit ``u``): the last one carried along the
-    bone's swing from ``pu``, weighted by ``carry``, plus the hinge plane's (and foot's) pull ``b``.
-    With ``carry`` 0 this is exactly the pull alone."""
-    r = _transport(pu, u, roll, m)
-    return _perp((carry * r[0] + b[0], carry * r[1] + b[1], carry * r[2] + b[2]), u)
+@njit(cache=True)
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def _rest_roll(parent, u, c, m):
-    """A roll reference for a limb bone along unit ``u`` with no twist of its own: the parent's rest
-    hinge axis carried by the minimal rotation from the bone's rest direction to ``u``. Where ``u``
-    points back against its rest direction (no such rotation), the rest axis ⊥ both instead."""
-    a = quat.rotate_parts(parent, c.u0)
-    r = _perp(_transport(a, u, quat.rotate_parts(parent, c.ref), m), u)
-    alt = _perp(quat.rotate_parts(parent, c.alt), u)
-    ok = a[0] * u[0] + a[1] * u[1] + a[2] * u[2] > -0.9
-    return tuple(m.where(ok, ri, ai) for ri, ai in zip(r, alt))
+@njit(cache=True)
+def _axpy(k, a, b):
+    """``k·a + b``."""
+    return (k * a[0] + b[0], k * a[1] + b[1], k * a[2] + b[2])
 
 
-class _LimbConsts:
-    """Rest constants of the four limbs, each a float (one limb, live) or a ``(4, 1)`` array.
-
-    R: the upper bone's rest frame (u0, hinge, u0 × hinge), nine entries column by column.
-    G, F: ``Rᵀ (hinge × f0)`` and ``Rᵀ f0``, so the hinge angle is ``atan2(G·d, F·d)`` with d the
-    lower bone's direction in the upper bone's current frame. hinge: the lower bone's hinge axis.
-    ref: rest hinge axis (first-frame roll, knee flips, the foot's pull); alt: u0 × ref;
-    u0, f0: rest directions.
-    lo, inv_span: the roll blend's range as sines of the flexion (start, 1 / width).
-    """
-
-    def __init__(self, values: dict[str, np.ndarray], k: int | None):
-        for name, arr in values.items():
-            if k is None:
-                part = tuple(arr[:, j:j + 1] for j in range(arr.shape[1])) if arr.ndim == 2 else arr[:, None]
-            else:
-                part = tuple(float(x) for x in arr[k]) if arr.ndim == 2 else float(arr[k])
-            setattr(self, name, part)
+@njit(cache=True)
+def _ease(x, lo, hi):
+    """Smoothstep: 0 below ``lo``, 1 above ``hi``."""
+    v = min(max((x - lo) / (hi - lo), 0.0), 1.0)
+    return v * v * (3.0 - 2.0 * v)
 
 
-def _limb_pre(U, F, body_ref, plane_ok, c, m):
-    """A limb's unit directions (upper u, lower f), its shoulder→wrist (hip→ankle) length, and
-    the hinge plane's unit normal (⊥ u) with its weight in the roll: 0 while the limb is straight,
-    rising smoothly to 1 over the blend range (``c.lo``, ``c.inv_span``). ``body_ref``: the parent's
-    rest hinge axis in the world (read for knees only)."""
-    (ux, uy, uz), nu = _unit_len(U, m)
-    (fx, fy, fz), nf = _unit_len(F, m)
-    bx, by, bz = body_ref
-    cx, cy, cz = uy * fz - uz * fy, uz * fx - ux * fz, ux * fy - uy * fx
-    s = m.sqrt(cx * cx + cy * cy + cz * cz)
-    # Knees cannot roll the thigh by 180°: a plane normal against the hips' lateral axis is a
-    # hyperextended knee, not a flipped leg.
-    k = (1.0 - 2.0 * c.knee * ((cx * bx + cy * by + cz * bz) < 0.0)) / (s + 1e-30)
-    v = m.minimum(m.maximum((s - c.lo) * c.inv_span, 0.0), 1.0)
-    return ((ux, uy, uz), (fx, fy, fz), nu + nf, (cx * k, cy * k, cz * k),
-            v * v * (3.0 - 2.0 * v) * plane_ok)
+@njit(cache=True)
+def _unit_len(v):
+    n = math.sqrt(_dot(v, v))
+    k = 1.0 / (n + 1e-30)      # a zero vector stays zero
+    return (v[0] * k, v[1] * k, v[2] * k), n
 
 
-def _limb_post(u, r, f, parent, end, c, m):
-    """Local rotations of the upper bone, the hinge (lower bone), and the end bone relative to the
-    lower one. u, f: unit upper/lower directions; r: roll reference ⊥ u; parent, end: world."""
-    ux, uy, uz = u
-    rx, ry, rz = r
-    k = 1.0 / m.sqrt(rx * rx + ry * ry + rz * rz + 1e-60)
-    rx, ry, rz = rx * k, ry * k, rz * k
-    tx, ty, tz = uy * rz - uz * ry, uz * rx - ux * rz, ux * ry - uy * rx
-    q_up = _rotation(ux, uy, uz, rx, ry, rz, tx, ty, tz, c.R, m)
-    fx, fy, fz = f
-    d1 = ux * fx + uy * fy + uz * fz
-    d2 = rx * fx + ry * fy + rz * fz
-    d3 = tx * fx + ty * fy + tz * fz
-    G, F = c.G, c.F
-    ang = m.atan2(G[0] * d1 + G[1] * d2 + G[2] * d3, F[0] * d1 + F[1] * d2 + F[2] * d3)
-    half = 0.5 * m.minimum(m.maximum(ang, 0.0), c.max_hinge)
-    sh = m.sin(half)
-    q_h = (c.hinge[0] * sh, c.hinge[1] * sh, c.hinge[2] * sh, m.cos(half))
-    return (quat.conj_mul_parts(parent, q_up), q_h,
-            quat.conj_mul_parts(quat.mul_parts(q_up, q_h), end))
+@njit(cache=True)
+def _perp(v, u):
+    """``v`` without its component along unit ``u``."""
+    return _axpy(-_dot(v, u), u, v)
 
 
-def _torso(q_hips, q_top, q_head, exps, m):
-    """Local rotations of each spine bone, the neck and the head: hips → top shared in equal
-    parts (``exps[0]``), top → head split between neck and head (``exps[1]``, ``exps[2]``)."""
-    body, head = quat.conj_mul_parts(q_hips, q_top), quat.conj_mul_parts(q_top, q_head)
-    return (quat.power_parts(body, exps[0], m), quat.power_parts(head, exps[1], m),
-            quat.power_parts(head, exps[2], m))
+@njit(cache=True)
+def _rotation(a, b, c, R, o):
+    """The quaternion of ``B · Rᵀ``: B the frame with columns a, b, c; R a rest frame stored at
+    ``R[o:o+9]`` column by column."""
+    r1, r2, r3 = _v3(R, o), _v3(R, o + 3), _v3(R, o + 6)
+    return from_matrix_parts(
+        a[0] * r1[0] + b[0] * r2[0] + c[0] * r3[0], a[0] * r1[1] + b[0] * r2[1] + c[0] * r3[1],
+        a[0] * r1[2] + b[0] * r2[2] + c[0] * r3[2],
+        a[1] * r1[0] + b[1] * r2[0] + c[1] * r3[0], a[1] * r1[1] + b[1] * r2[1] + c[1] * r3[1],
+        a[1] * r1[2] + b[1] * r2[2] + c[1] * r3[2],
+        a[2] * r1[0] + b[2] * r2[0] + c[2] * r3[0], a[2] * r1[1] + b[2] * r2[1] + c[2] * r3[1],
+        a[2] * r1[2] + b[2] * r2[2] + c[2] * r3[2])
 
 
-def _snap(a: np.ndarray) -> np.ndarray:
-    """Rest constants within 1e-12 of 0 or ±1 made exact (a T-pose's axes are, to rounding), so
-    the traced kernels fold them away; a change far below any pose's precision."""
+@njit(cache=True)
+def _frame(a, b):
+    """The orthonormal frame of two vectors: e1 ∥ a, e2 ⊥ e1 toward b, e3 = e1 × e2."""
+    k = 1.0 / math.sqrt(_dot(a, a) + 1e-60)
+    e1 = (a[0] * k, a[1] * k, a[2] * k)
+    b = _perp(b, e1)
+    k = 1.0 / math.sqrt(_dot(b, b) + 1e-60)
+    e2 = (b[0] * k, b[1] * k, b[2] * k)
+    return e1, e2, _cross(e1, e2)
+
+
+@njit(cache=True)
+def _transport(a, b, v):
+    """``v`` carried by the minimal rotation taking unit ``a`` to unit ``b``:
+    ``c·v + k × v + k (k·v) / (1 + c)`` with ``k = a × b``, ``c = a · b``."""
+    k = _cross(a, b)
+    c = _dot(a, b)
+    s = _dot(k, v) / max(1.0 + c, 1e-6)
+    kv = _cross(k, v)
+    return (c * v[0] + kv[0] + k[0] * s, c * v[1] + kv[1] + k[1] * s, c * v[2] + kv[2] + k[2] * s)
+
+
+@njit(cache=True)
+def _basis(rf, V, j):
+    """World rotation of basis ``j``: the frame of its two landmark vectors times the inverse of
+    the same frame at rest."""
+    e1, e2, e3 = _frame(_v3(V[V_PRIM + j], 0), _v3(V[V_SEC + j], 0))
+    return _rotation(e1, e2, e3, rf, F_BASIS_R + 9 * j)
+
+
+@njit(cache=True)
+def _rest_roll(rf, k, parent, u):
+    """A roll reference for limb ``k``'s upper bone along unit ``u`` with no twist of its own: the
+    parent's rest hinge axis carried by the minimal rotation from the bone's rest direction to
+    ``u``. Where ``u`` points back against its rest direction (no such rotation), the rest axis ⊥
+    both instead."""
+    a = rotate_parts(parent, _v3(rf, F_LIMB_U0 + 3 * k))
+    if _dot(a, u) > -0.9:
+        return _perp(_transport(a, u, rotate_parts(parent, _v3(rf, F_LIMB_REF + 3 * k))), u)
+    return _perp(rotate_parts(parent, _v3(rf, F_LIMB_ALT + 3 * k)), u)
+
+
+@njit(cache=True)
+def _vectors(rf, ri, X, V):
+    """The 26 landmark vectors (VRM1 axes) into ``V (26, 3)`` from ``X (33, 3)`` (MediaPipe)."""
+    for j in range(N_VEC):
+        x = y = z = 0.0
+        for n in range(N_TERMS):
+            i = ri[I_VEC_LM + j * N_TERMS + n]
+            if i < 0:
+                break
+            w = rf[F_VEC_W + j * N_TERMS + n]
+            x += w * X[i, 0]
+            y += w * X[i, 1]
+            z += w * X[i, 2]
+        V[j, 0] = x * rf[F_SIGN]
+        V[j, 1] = y * rf[F_SIGN + 1]
+        V[j, 2] = z * rf[F_SIGN + 2]
+
+
+@njit(cache=True)
+def _limb(rf, ri, st, k, V, seen, qw, local, legs):
+    """Limb ``k``: its three local rotations into ``local``, its roll state carried in ``st``;
+    for a leg seen whole, its hip→ankle length into ``legs[k − 2]``."""
+    have_prev = st[S_HAVE_PREV] > 0.0
+    parent = qw[Q_TOP] if k < 2 else qw[Q_HIPS]
+    ia, ib, ic = ri[I_LIMB_VIS + 3 * k], ri[I_LIMB_VIS + 3 * k + 1], ri[I_LIMB_VIS + 3 * k + 2]
+    plane_ok = seen[ia] and seen[ib] and seen[ic]
+    pu = _v3(st, S_PREV_U + 3 * k)
+    U = _v3(V[V_UPPER + k], 0)
+    if not (seen[ia] and seen[ib]):   # hold the last seen direction (the transport is then identity)
+        U = pu if have_prev else rotate_parts(parent, _v3(rf, F_LIMB_U0 + 3 * k))
+    u, nu = _unit_len(U)
+    f, nf = _unit_len(_v3(V[V_LOWER + k], 0))
+    c = _cross(u, f)
+    s = math.sqrt(_dot(c, c))
+    if not have_prev:
+        pu = u
+    kn = 1.0
+    if k >= 2:
+        # Knees cannot roll the thigh by 180°: a plane normal against the hips' lateral axis is a
+        # hyperextended knee, not a flipped leg.
+        if _dot(c, rotate_parts(parent, _v3(rf, F_LIMB_REF + 3 * k))) < 0.0:
+            kn = -1.0
+    elif s < rf[F_HYPER]:
+        # Nor can a nearly straight arm roll by 180° from one frame to the next: a plane normal
+        # against the roll carried from the last frame is an elbow bent a little backward
+        # (hyperextended, its hinge angle then clamps to 0), not an arm turned over.
+        ref = _transport(pu, u, _v3(st, S_ROLL + 3 * k)) if have_prev else _rest_roll(rf, k, parent, u)
+        if _dot(c, ref) < 0.0:
+            kn = -1.0
+    kn /= s + 1e-30
+    n = (c[0] * kn, c[1] * kn, c[2] * kn)
+    v = min(max((s - rf[F_LIMB_LO + k]) * rf[F_LIMB_INV_SPAN + k], 0.0), 1.0)
+    w = v * v * (3.0 - 2.0 * v) if plane_ok else 0.0
+    carry = 1.0 - w
+    b = (w * n[0], w * n[1], w * n[2])
+    if k >= 2:
+        # A straight leg also has the foot: the ankle barely twists, so the knee's hinge axis
+        # follows the foot's lateral axis. Pull the carried roll toward it.
+        fv = I_FOOT_VIS + 2 * (k - 2)
+        if plane_ok and seen[ri[fv]] and seen[ri[fv + 1]]:
+            wf = rf[F_FOOT_ROLL_W] * (1.0 - w)
+            carry *= 1.0 - wf
+            b = _axpy(wf, rotate_parts(qw[Q_FOOT + k - 2], _v3(rf, F_LIMB_REF + 3 * k)), b)
+        if plane_ok:
+            legs[k - 2] = nu + nf
+    if carry == 0.0:      # a bent limb: the hinge plane alone sets the roll
+        r = _perp(b, u)
+    elif _dot(pu, u) < _REVERSED:     # no rotation carries a reversed bone's roll: restart
+        r = _perp(_axpy(carry, _rest_roll(rf, k, parent, u), b), u)
+    else:
+        r0 = _v3(st, S_ROLL + 3 * k) if have_prev else _rest_roll(rf, k, parent, u)
+        r = _perp(_axpy(carry, _transport(pu, u, r0), b), u)
+    _put3(st, S_PREV_U + 3 * k, u)
+    _put3(st, S_ROLL + 3 * k, r)
+    if _dot(r, r) < 1e-12:
+        r = _rest_roll(rf, k, parent, u)
+    # The upper bone from its direction and roll, the lower one a hinge about its rest axis.
+    r, _ = _unit_len(r)
+    t = _cross(u, r)
+    q_up = _rotation(u, r, t, rf, F_LIMB_R + 9 * k)
+    d = (_dot(u, f), _dot(r, f), _dot(t, f))
+    ang = math.atan2(_dot(_v3(rf, F_LIMB_G + 3 * k), d), _dot(_v3(rf, F_LIMB_F + 3 * k), d))
+    half = 0.5 * min(max(ang, 0.0), rf[F_LIMB_MAX + k])
+    sh = math.sin(half)
+    h = _v3(rf, F_LIMB_HINGE + 3 * k)
+    q_h = (h[0] * sh, h[1] * sh, h[2] * sh, math.cos(half))
+    low = q_h
+    end = conj_mul_parts(mul_parts(q_up, q_h), qw[Q_HAND + k])
+    if k < 2:     # forearm twist: out of the hand, into the lower arm
+        tw, end = twist_parts(end, _v3(rf, F_LIMB_F0 + 3 * k))
+        low = mul_parts(low, tw)
+    bones = I_LIMB_BONES + 3 * k
+    _put4(local, 4 * ri[bones], conj_mul_parts(parent, q_up))
+    _put4(local, 4 * ri[bones + 1], low)
+    _put4(local, 4 * ri[bones + 2], end)
+
+
+@njit(cache=True)
+def _solve_frame(rf, ri, st, t, X, seen, out):
+    """One frame's rotations: ``X (33, 3)`` the (filtered) landmarks in MediaPipe axes, ``seen
+    (33,)`` which of them count, ``out (B, 4)`` the local rotations written. Returns the hips
+    height."""
+    B = ri[I_B]
+    V = np.empty((N_VEC, 3))
+    _vectors(rf, ri, X, V)
+    qw = (_basis(rf, V, 0), _basis(rf, V, 1), _basis(rf, V, 2), _basis(rf, V, 3), _basis(rf, V, 4),
+          _basis(rf, V, 5), _basis(rf, V, 6))
+    local = np.zeros(4 * B)
+    for i in range(B):
+        local[4 * i + 3] = 1.0
+    # Trunk: hips → torso top shared equally by the spine bones, top → head by neck and head.
+    _put4(local, 0, qw[Q_HIPS])
+    body = conj_mul_parts(qw[Q_HIPS], qw[Q_TOP])
+    head = conj_mul_parts(qw[Q_TOP], qw[Q_HEAD])
+    share = power_parts(body, rf[F_EXP])
+    for j in range(3):
+        if ri[I_TORSO + j] >= 0:
+            _put4(local, 4 * ri[I_TORSO + j], share)
+    if ri[I_NECK] >= 0:
+        _put4(local, 4 * ri[I_NECK], power_parts(head, rf[F_EXP + 1]))
+    _put4(local, 4 * ri[I_HEAD], power_parts(head, rf[F_EXP + 2]))
+    legs = np.zeros(2)
+    for k in range(4):
+        _limb(rf, ri, st, k, V, seen, qw, local, legs)
+    st[S_HAVE_PREV] = 1.0
+
+    # Low visibility: hold the last good local rotation, then ease to rest.
+    for i in range(B):
+        good = True
+        for n in range(N_GATE):
+            j = ri[I_GATE + i * N_GATE + n]
+            if j < 0:
+                break
+            good = good and seen[j]
+        if good:
+            for c in range(4):
+                st[S_LAST_GOOD + 4 * i + c] = local[4 * i + c]
+            st[S_T_GOOD + i] = t
+        else:
+            e = _ease(t - st[S_T_GOOD + i], rf[F_HOLD], rf[F_EASE])
+            _put4(local, 4 * i, power_parts(_q4(st, S_LAST_GOOD + 4 * i), 1.0 - e))
+    # Sign continuity: dot ≥ 0 with the previous output.
+    flip_ok = st[S_HAVE_OUT] > 0.0
+    for i in range(B):
+        sg = 1.0
+        if flip_ok and (local[4 * i] * st[S_PREV_OUT + 4 * i] + local[4 * i + 1] * st[S_PREV_OUT + 4 * i + 1]
+                        + local[4 * i + 2] * st[S_PREV_OUT + 4 * i + 2] + local[4 * i + 3] * st[S_PREV_OUT + 4 * i + 3]) < 0.0:
+            sg = -1.0
+        for c in range(4):
+            q = local[4 * i + c] * sg
+            out[i, c] = q
+            st[S_PREV_OUT + 4 * i + c] = q
+    st[S_HAVE_OUT] = 1.0
+    return _hips_height(rf, ri, st, t, V, seen, legs, qw[Q_HIPS])
+
+
+@njit(cache=True)
+def _hips_height(rf, ri, st, t, V, seen, legs, q_hips):
+    """Hips height with the lowest seen foot landmark on the floor, scaled by leg length; without
+    one, the last such height easing to rest."""
+    rest_y = rf[F_REST_HIPS + 1]
+    if ri[I_GROUNDING] == 0:
+        return rest_y
+    fy = math.inf
+    for j in range(4):
+        if seen[ri[I_FOOT_VIS + j]]:
+            fy = min(fy, V[V_FEET + j, 1])
+    n_ok = (legs[0] > 0.0) * 1.0 + (legs[1] > 0.0) * 1.0
+    if fy < math.inf and n_ok > 0.0:
+        person = (legs[0] + legs[1]) / n_ok
+        scale = rf[F_LEG_CHAIN] / max(person, 1e-6)
+        # The hips bone sits above the hip joints' midpoint; carry that offset with the pelvis.
+        above = rotate_parts(q_hips, _v3(rf, F_ABOVE))[1]
+        y = -fy * scale + rf[F_GROUND_OFFSET] + above
+        st[S_HIPS_Y], st[S_T_HIPS] = y, t
+        return y
+    y = st[S_HIPS_Y]
+    return y + (rest_y - y) * _ease(t - st[S_T_HIPS], rf[F_HOLD], rf[F_EASE])
+
+
+@njit(cache=True)
+def _seen_input(rf, rows, tracked, seen):
+    """Whether a frame has a usable person: every coordinate finite and within ``F_MAX_COORD`` of
+    the mid-hip (a wild value is no person, never a wild pose); ``seen`` from visibility."""
+    lim = rf[F_MAX_COORD]
+    if tracked:
+        for i in range(L.COUNT):
+            for c in range(3):
+                x = rows[i, c]
+                if not (x >= -lim and x <= lim):      # NaN fails too
+                    tracked = False
+    thr = rf[F_VIS_THR]
+    for i in range(L.COUNT):
+        seen[i] = tracked and rows[i, 3] >= thr      # (a NaN visibility fails here too)
+    return tracked
+
+
+@njit(cache=True)
+def _solve_input(rf, ri, st, t, X, tracked, seen, out):
+    """Solve one frame whose (filtered) landmarks are ``X (33, 3)``; an untracked frame sees the
+    last tracked input (or the rest pose) with nothing seen: its bones hold, then ease to rest."""
+    if tracked:
+        for i in range(L.COUNT):
+            for c in range(3):
+                st[S_LAST_X + 3 * i + c] = X[i, c]
+        st[S_HAVE_X] = 1.0
+    else:
+        src = S_LAST_X if st[S_HAVE_X] > 0.0 else -1
+        for i in range(L.COUNT):
+            for c in range(3):
+                X[i, c] = st[src + 3 * i + c] if src >= 0 else rf[F_REST_X + 3 * i + c]
+    return _solve_frame(rf, ri, st, t, X, seen, out)
+
+
+@njit(cache=True)
+def _emit(rf, ri, st, k, smoothed, out):
+    """Solve held frame number ``k`` (its slot in the lag's ring) with its smoothed landmarks
+    ``smoothed (99,)``. Returns ``(True, t, tracked, hips height)``."""
+    o = S_RING + (k % (ri[I_LAG] + 1)) * RING_LEN
+    t = st[o + RING_T]
+    tracked = st[o + RING_TRACKED] > 0.0
+    seen = np.empty(L.COUNT, dtype=np.bool_)
+    for i in range(L.COUNT):
+        seen[i] = st[o + RING_SEEN + i] > 0.0
+    X = smoothed.reshape((L.COUNT, 3)).copy()
+    return True, t, tracked, _solve_input(rf, ri, st, t, X, tracked, seen, out)
+
+
+@njit(cache=True)
+def _step(rf, ri, st, kf, hist, meta, t, rows, tracked, flush, out):
+    """One frame in: ``rows (33, ≥4)`` MediaPipe world rows (x, y, z, visibility) at time ``t``
+    (s), ``tracked`` whether it holds a person. One frame out, into ``out (B, 4)``: this one, or
+    with a fixed lag the one that many frames back (none while the lag fills). With ``flush`` (the
+    end of a stream) nothing goes in, and the oldest frame the lag still holds comes out. Returns
+    ``(emitted, t, tracked, hips height)`` of the frame out. ``kf, hist, meta``: the filter's state
+    (``core.filters.fixed_lag_state``), used when ``I_FILTER`` is set."""
+    smoothed = np.empty(3 * L.COUNT)
+    if flush:
+        if ri[I_FILTER] == 0 or not filters.fixed_lag_flush(kf, hist, meta, smoothed):
+            return False, 0.0, False, 0.0
+        return _emit(rf, ri, st, meta[filters.M_EMITTED] - 1, smoothed, out)
+    seen = np.empty(L.COUNT, dtype=np.bool_)
+    tracked = _seen_input(rf, rows, tracked, seen)
+    if ri[I_FILTER] == 0:
+        X = np.empty((L.COUNT, 3))
+        for i in range(L.COUNT):
+            for c in range(3):
+                X[i, c] = rows[i, c]
+        return True, t, tracked, _solve_input(rf, ri, st, t, X, tracked, seen, out)
+    # The filter sees every frame: a frame without a person is a prediction (NaN measurement).
+    z = np.empty(3 * L.COUNT)
+    r = np.empty(3 * L.COUNT)
+    vis = np.empty(L.COUNT)
+    for i in range(L.COUNT):
+        vis[i] = rows[i, 3]
+        for c in range(3):
+            z[3 * i + c] = rows[i, c] if tracked else np.nan
+    filters.measurement_variance(rf[F_SIGMA:F_SIGMA + L.COUNT], vis, r)
+    k = meta[filters.M_PUSHED]
+    o = S_RING + (k % (ri[I_LAG] + 1)) * RING_LEN
+    st[o + RING_T] = t
+    st[o + RING_TRACKED] = 1.0 if tracked else 0.0
+    for i in range(L.COUNT):
+        st[o + RING_SEEN + i] = 1.0 if seen[i] else 0.0
+    dt = t - st[S_LAST_T] if k > 0 else 0.0
+    st[S_LAST_T] = t
+    if not filters.fixed_lag_push(kf, hist, meta, z, r, rf[F_Q:F_Q + 3 * L.COUNT], dt, smoothed):
+        return False, t, tracked, 0.0
+    return _emit(rf, ri, st, meta[filters.M_EMITTED] - 1, smoothed, out)
+
+
+@njit(cache=True)
+def _run(rf, ri, st, kf, hist, meta, t, rows, tracked, out, t_out, hips_y):
+    """The batch path: :func:`_step` over frames ``t (N,)``, ``rows (N, 33, ≥4)``, ``tracked
+    (N,)``, then the lag's flush: the N frames out into ``out (N, B, 4)``, ``t_out``, ``tracked``
+    (overwritten) and ``hips_y (N,)``. Returns how many came out (N unless frames were held from
+    before)."""
+    m = 0
+    n = len(t)
+    for j in range(n):
+        emitted, tj, tr, y = _step(rf, ri, st, kf, hist, meta, t[j], rows[j], tracked[j], False, out[m])
+        if emitted:
+            t_out[m], tracked[m], hips_y[m] = tj, tr, y
+            m += 1
+    while m < n:
+        emitted, tj, tr, y = _step(rf, ri, st, kf, hist, meta, 0.0, rows[0], False, True, out[m])
+        if not emitted:
+            break
+        t_out[m], tracked[m], hips_y[m] = tj, tr, y
+        m += 1
+    return m
+
+
+# ---------------------------------------------------------------------------------------------
+# The rig: everything the step reads that comes from the skeleton and the settings.
+
+def _snap(a) -> np.ndarray:
+    """Rest constants within 1e-12 of 0 or ±1 made exact (a T-pose's axes are, to rounding)."""
     a = np.array(a, dtype=np.float64)
     a[np.abs(a) < 1e-12] = 0.0
     one = np.abs(np.abs(a) - 1.0) < 1e-12
@@ -302,418 +681,184 @@ def _snap(a: np.ndarray) -> np.ndarray:
     return a
 
 
-def _even_step(n: int, most: int) -> int:
-    """Pass length for n frames in passes of at most ``most``, all about equal (no short tail
-    pass, and one set of kernel buffers)."""
-    return -(-n // -(-n // most)) if n else most
+def _np_frame(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``(..., 9)``: the orthonormal frames of vectors ``a``, ``b`` ``(..., 3)`` column by column
+    (as :func:`_frame`)."""
+    e1 = a / np.sqrt((a * a).sum(-1, keepdims=True) + 1e-60)
+    b = b - (b * e1).sum(-1, keepdims=True) * e1
+    e2 = b / np.sqrt((b * b).sum(-1, keepdims=True) + 1e-60)
+    return np.concatenate((e1, e2, np.cross(e1, e2)), axis=-1)
 
 
-def _last_seen(mask: np.ndarray) -> np.ndarray:
-    """For each sample along the last axis, the index of the latest ``True`` at or before it
-    (−1 before the first)."""
-    return np.maximum.accumulate(np.where(mask, np.arange(mask.shape[-1]), -1), axis=-1)
-
-
-def _hips_height(foot_y, foot_ok, leg_len, leg_ok, q_hips, rig: "_Rig", m):
-    """Hips height with the lowest visible foot landmark on the floor, and whether it was seen.
-
-    foot_y: heights of the heels and toes above the mid-hip (person's metres); leg_len, leg_ok:
-    hip→knee→ankle lengths of both legs and whether they were seen (1.0/0.0).
-    """
-    inf = math.inf
-    lo01 = m.minimum(m.where(foot_ok[0], foot_y[0], inf), m.where(foot_ok[1], foot_y[1], inf))
-    lo23 = m.minimum(m.where(foot_ok[2], foot_y[2], inf), m.where(foot_ok[3], foot_y[3], inf))
-    fy = m.minimum(lo01, lo23)
-    n_ok = leg_ok[0] + leg_ok[1]
-    have = (fy < inf) & (n_ok > 0.0)
-    person = (leg_len[0] * leg_ok[0] + leg_len[1] * leg_ok[1]) / m.maximum(n_ok, 1.0)
-    scale = rig.leg_chain / m.where(have, m.maximum(person, 1e-6), 1.0)
-    # The hips bone sits above the hip joints' midpoint; carry that offset with the pelvis.
-    above = quat.rotate_parts(q_hips, rig.above)[1]
-    return m.where(have, -fy * scale + rig.ground_offset + above, 0.0), have
-
-
-# ---------------------------------------------------------------------------------------------
-
-class _Rig:
-    """Everything the solver precomputes from the rest skeleton and the settings.
-
-    Landmark indices here are *raw* MediaPipe indices: with ``mirror`` the person's right side
-    drives the avatar's left, so the weights and visibility gates are permuted once, up front.
-    """
-
-    def __init__(self, skel: Skeleton, cfg: SolverConfig):
-        ix = skel.index
-        self.skel, self.names, self.B = skel, tuple(skel.names), len(skel.names)
-        perm = MIRROR if cfg.mirror else np.arange(L.COUNT)
-        W = _WEIGHTS[:, perm]
-        self.used = np.flatnonzero(np.abs(W).sum(0) > 0)
-        self.W = W[:, self.used].copy()
-        # The solver's input is flat, in MediaPipe's axes (the One Euro filter commutes with the
-        # sign flips) and by axis: the x of every used landmark, then the y's, then the z's (the
-        # batch path then reads each axis as one block of rows). VRM1 = sign · MediaPipe, per
-        # axis (``core.frames``), applied to the landmark vectors: ``M`` does weights and signs
-        # in one, into x, y, z of each vector in turn.
-        E = len(self.used)
-        by_axis = (np.arange(E)[None, :] * 3 + np.arange(3)[:, None]).ravel()   # interleaved index of each
-        self.sign3 = np.array([-1.0 if cfg.mirror else 1.0, -1.0, -1.0])
-        self.M = np.kron(self.W, np.diag(self.sign3))[:, by_axis]      # (78, 3E)
-        self.W_axes = [self.W * sg for sg in self.sign3]
-        self.rest_x = (skel.markers[perm][self.used] * self.sign3).T.ravel()   # what the weights see at rest
-        self._by_axis = by_axis
-        self._cols: dict = {}
-        m = ARRAY
-        vec = _WEIGHTS @ skel.markers                             # (26, 3) rest vectors
-        rest9 = np.stack(_frame(tuple(vec[0:7].T), tuple(vec[7:14].T), m), axis=1)   # (7, 9)
-        self.basis_R = [tuple(float(x) for x in row) for row in _snap(rest9)]
-        u0, _ = _unit_len(tuple(vec[14:18].T), m)
-        f0, _ = _unit_len(tuple(vec[18:22].T), m)
-        u0, f0 = np.stack(u0, 1), np.stack(f0, 1)
-        h = np.array([lm[5] for lm in _LIMBS])
-        h = h - (h * u0).sum(-1, keepdims=True) * u0
-        h /= np.linalg.norm(h, axis=-1, keepdims=True)
-        hinge = h - (h * f0).sum(-1, keepdims=True) * f0
-        hinge /= np.linalg.norm(hinge, axis=-1, keepdims=True)
-        R = np.stack((u0, h, np.cross(u0, h)), axis=-1)           # (4, 3, 3) columns
-        g = np.cross(hinge, f0)
-        blend = np.radians([cfg.arm_roll_blend_deg] * 2 + [cfg.leg_roll_blend_deg] * 2)
-        consts = dict(
-            R=np.swapaxes(R, 1, 2).reshape(4, 9), G=np.einsum("kji,kj->ki", R, g), F=np.einsum("kji,kj->ki", R, f0),
-            hinge=hinge, ref=h, alt=np.cross(u0, h), u0=u0, f0=f0, lo=np.sin(blend[:, 0]), inv_span=1.0 / (np.sin(blend[:, 1]) - np.sin(blend[:, 0])),
-            max_hinge=np.radians([cfg.elbow_max_deg] * 2 + [cfg.knee_max_deg] * 2), knee=np.array([0.0, 0.0, 1.0, 1.0]),
-        )
-        consts = {k: _snap(v) for k, v in consts.items()}
-        self.limbs = [_LimbConsts(consts, k) for k in range(4)]
-        self.limbs_a = _LimbConsts(consts, None)
-        self.limb_bones = [(ix[s + a], ix[s + b], ix[s + c]) for s, a, b, c, _, _ in _LIMBS]
-        self.limb_vis = np.array([[perm[j] for j in lm[4]] for lm in _LIMBS])     # (4, 3) raw
-        self.foot_vis = perm[list(_FEET)]                                          # (4,) raw
-        self.limb_vis_l = self.limb_vis.tolist()
-        self.foot_vis_l = self.foot_vis.tolist()
-        self.torso = [ix[n] for n in ("spine", "chest", "upperChest") if n in ix]
-        self.neck, self.head = ix.get("neck"), ix["head"]
-        ns = cfg.neck_share
-        self.torso_exp = (1.0 / max(len(self.torso), 1), ns, 1.0 - ns if self.neck is not None else 1.0)
-        # Visibility gates: which landmarks must be seen for each bone's rotation to count.
-        trunk = [L.LEFT_HIP, L.RIGHT_HIP, L.LEFT_SHOULDER, L.RIGHT_SHOULDER]
-        face = [L.LEFT_EAR, L.RIGHT_EAR, L.NOSE, L.LEFT_EYE, L.RIGHT_EYE]
-        groups: list[list[int]] = [[] for _ in skel.names]
-        for n, i in ix.items():
-            if n in ("hips", "spine", "chest", "upperChest"):
-                groups[i] = trunk
-            elif n in ("neck", "head"):
-                groups[i] = trunk + face
-        for s, a, b, c, (ja, jb, jc), _ in _LIMBS:
-            end = (L.INDEX[f"{s}_index"], L.INDEX[f"{s}_pinky"]) if c == "Hand" else \
-                (L.INDEX[f"{s}_heel"], L.INDEX[f"{s}_foot_index"])
-            groups[ix[s + a]], groups[ix[s + b]], groups[ix[s + c]] = [ja, jb], [jb, jc], [jc, *end]
-        gate = np.zeros((L.COUNT, self.B))
-        for i, g_ in enumerate(groups):
-            gate[perm[g_], i] = 1.0
-        self.gate = gate
-        mk = skel.markers
-        legs = [np.linalg.norm(mk[L.LEFT_KNEE] - mk[L.LEFT_HIP]) + np.linalg.norm(mk[L.LEFT_ANKLE] - mk[L.LEFT_KNEE]),
-                np.linalg.norm(mk[L.RIGHT_KNEE] - mk[L.RIGHT_HIP]) + np.linalg.norm(mk[L.RIGHT_ANKLE] - mk[L.RIGHT_KNEE])]
-        self.leg_chain = float(np.mean(legs))
-        self.ground_offset = float(np.mean(mk[list(_FEET), 1]))
-        self.rest_hips = tuple(float(x) for x in skel.rest[0])
-        self.rest_hips_a = np.array(self.rest_hips)
-        self.ones4 = np.ones((4, 1))
-        self.above = tuple(float(x) for x in skel.rest[0] - 0.5 * (mk[L.LEFT_HIP] + mk[L.RIGHT_HIP]))
-        self.identity = [(0.0, 0.0, 0.0, 1.0)] * self.B
-        driven = {0, self.head, *self.torso, *([self.neck] if self.neck is not None else []),
-                  *(i for bones in self.limb_bones for i in bones)}
-        self.rest_bones = [i for i in range(self.B) if i not in driven]     # always identity
-        self.not_seen = [False] * L.COUNT
-        self.all_seen, self.all_good = [True] * L.COUNT, [True] * self.B
-
-    def trunk_pose(self, q_hips, share, neck, head) -> list:
-        """B local rotations, identity but for the hips, the spine bones' equal shares, the neck
-        and the head."""
-        local = list(self.identity)
-        local[0] = q_hips
-        for i in self.torso:
-            local[i] = share
-        if self.neck is not None:
-            local[self.neck] = neck
-        local[self.head] = head
-        return local
-
-    def columns(self, C: int) -> tuple[np.ndarray, np.ndarray]:
-        """Flat indices into a ``(33, C)`` row block: the used landmarks' x, y, z, and their
-        visibilities."""
-        cols = self._cols.get(C)
-        if cols is None:
-            cols = self._cols[C] = ((self.used[:, None] * C + np.arange(3)).ravel()[self._by_axis], self.used * C + 3)
-        return cols
-
-    def inputs(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(N, 33, C)`` MediaPipe rows → ``(N, 3E)`` flat solver input (used landmarks,
-        MediaPipe axes) and ``(N, 33)`` visibilities, gathered in one pass."""
-        n, _, C = rows.shape
-        key = ("all", C)
-        cols = self._cols.get(key)
-        if cols is None:
-            cols = self._cols[key] = np.concatenate((self.columns(C)[0], np.arange(L.COUNT) * C + 3))
-        G = np.take(rows.reshape(n, L.COUNT * C), cols, axis=1)
-        E3 = 3 * len(self.used)
-        return G[:, :E3], G[:, E3:]
-
-
-class _LiveKernels:
-    """The live path's formulas for one rig, traced into float kernels (``core.kernel``) with the
-    rig's rest constants folded in: the same functions the batch path evaluates on arrays."""
-
-    def __init__(self, rig: _Rig, cfg: SolverConfig):
-        T, R = TRACE, rig.basis_R
-
-        def bases(V):
-            V = [V[3 * k:3 * k + 3] for k in range(14)]
-            qw = [_basis(V[k], V[7 + k], R[k], T) for k in range(7)]
-            return qw, _torso(qw[0], qw[1], qw[2], rig.torso_exp, T)
-
-        def carry_roll(pu, u, roll, carry, b):
-            return _carried_roll(pu, u, roll, carry, b, T)
-
-        def steady(V, prev_u, roll):
-            # A frame with every landmark seen after a frame with state: all of _solve_one's
-            # choices are known but three, which are returned as a flag (reversed or rollless
-            # limb: the caller then takes the general path).
-            V = [V[3 * k:3 * k + 3] for k in range(26)]
-            qw = [_basis(V[k], V[7 + k], R[k], T) for k in range(7)]
-            share, neck, head = _torso(qw[0], qw[1], qw[2], rig.torso_exp, T)
-            local = rig.trunk_pose(qw[0], share, neck, head)
-            us, rs, legs, odd = [], [], [], False
-            for k, c in enumerate(rig.limbs):
-                parent = qw[1] if k < 2 else qw[0]
-                body_ref = quat.rotate_parts(parent, c.ref) if k >= 2 else _ZERO
-                u, f, length, n, w = _limb_pre(V[14 + k], V[18 + k], body_ref, 1.0, c, T)
-                carry = 1.0 - w
-                b = (w * n[0], w * n[1], w * n[2])
-                if k >= 2:
-                    wf = cfg.foot_roll_weight * (1.0 - w)
-                    carry = carry * (1.0 - wf)
-                    fr = quat.rotate_parts(qw[3 + k], c.ref)
-                    b = (b[0] + wf * fr[0], b[1] + wf * fr[1], b[2] + wf * fr[2])
-                    legs.append(length)
-                pu = prev_u[k]
-                r = _carried_roll(pu, u, roll[k], carry, b, T)
-                rev = (pu[0] * u[0] + pu[1] * u[1] + pu[2] * u[2] < _REVERSED) & (carry > 0.0)
-                odd = odd | rev | (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] < 1e-12)
-                up, low, end = post_formula(u, r, f, parent, qw[3 + k], c, k)
-                iu, il, ie = rig.limb_bones[k]
-                local[iu], local[il], local[ie] = up, low, end
-                us.append(u)
-                rs.append(r)
-            g = _hips_height((V[22][1], V[23][1], V[24][1], V[25][1]), (True,) * 4, legs, (1.0, 1.0),
-                             qw[0], rig, T) if cfg.grounding else (0.0, False)
-            return local, g, us, rs, odd
-
-        def post_formula(u, r, f, parent, end, c, k):
-            up, low, end = _limb_post(u, r, f, parent, end, c, T)
-            if k < 2:     # forearm twist: out of the hand, into the lower arm
-                tw, end = quat.twist_parts(end, c.f0, T)
-                low = quat.mul_parts(low, tw)
-            return up, low, end
-
-        def ground(foot_y, foot_ok, legs, legs_ok, q_hips):
-            return _hips_height(foot_y, foot_ok, legs, legs_ok, q_hips, rig, T)
-
-        # The batch path's roll frames and recurrence terms (see Solver._solve_chunk).
-        def plane(u):
-            ux, uy, uz = u
-            ex = ((ux < 0.9) & (ux > -0.9)) * 1.0
-            ey = 1.0 - ex
-            p, _ = _unit_len((-uz * ey, uz * ex, ux * ey - uy * ex), T)
-            return p, (uy * p[2] - uz * p[1], uz * p[0] - ux * p[2], ux * p[1] - uy * p[0])
-
-        def roll_terms(pu, u, pp, p, q, carry, b):
-            tp = _transport(pu, u, pp, T)
-            return (carry * _dot(tp, p), carry * _dot(tp, q), _dot(b, p), _dot(b, q), _dot(pu, u) < _REVERSED)
-
-        self.bases = trace(bases, (42,), "bases")
-        self.carry_roll = trace(carry_roll, (3, 3, 3, None, 3), "carry_roll")
-        self.ground = trace(ground, (4, 4, 2, 2, 4), "ground")
-        self.plane = trace(plane, (3,), "plane")
-        self.roll_terms = trace(roll_terms, (3, 3, 3, 3, 3, None, 3), "roll_terms")
-        self.steady = trace(steady, (78, (3,) * 4, (3,) * 4), "steady")
-        self.pre, self.post = [], []
-        for k, c in enumerate(rig.limbs):
-            def pre(U, F, parent, plane_ok, c=c, k=k):
-                # Knees check the hinge plane against the parent's rest hinge axis.
-                body_ref = quat.rotate_parts(parent, c.ref) if k >= 2 else _ZERO
-                return _limb_pre(U, F, body_ref, plane_ok, c, T)
-
-            def post(u, r, f, parent, end, c=c, k=k):
-                return post_formula(u, r, f, parent, end, c, k)
-
-            self.pre.append(trace(pre, (3, 3, 4, None), f"limb_pre_{k}"))
-            self.post.append(trace(post, (3, 3, 3, 4, 4), f"limb_post_{k}"))
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
 @dataclass
-class _State:
-    """What the solve carries from one frame to the next (plain lists: the live path's form)."""
+class _Rig:
+    """The step's constants for one skeleton and config (``rf`` floats, ``ri`` ints)."""
 
-    prev_u: list | None = None      # 4 × (x, y, z): last upper-bone directions
-    roll: list | None = None        # 4 × (x, y, z): roll references (world, ⊥ the bone)
-    last_good: list | None = None   # B × (x, y, z, w): last well-seen local rotations…
-    t_good: list | None = None      # …and their times
-    prev_out: np.ndarray | None = None  # (B, 4) last output, for sign continuity
-    hips_y: float = 0.0             # last grounded hips height…
-    t_hips: float = -math.inf       # …and its time
-    last_x: np.ndarray | None = None  # last tracked (filtered) landmark input
-    filt: OneEuroFilter | None = None
+    rf: np.ndarray
+    ri: np.ndarray
+    names: tuple[str, ...]
+    rest_hips: np.ndarray
+
+
+def _build_rig(skel: Skeleton, cfg: SolverConfig) -> _Rig:
+    """Landmark indices in ``ri`` are *raw* MediaPipe indices: with ``mirror`` the person's right
+    side drives the avatar's left, so the terms and visibility gates are permuted once, up front."""
+    B = len(skel.names)
+    if B > B_MAX:
+        raise ValueError(f"a skeleton with {B} solved bones (at most {B_MAX})")
+    ix, mk = skel.index, skel.markers
+    perm = MIRROR if cfg.mirror else np.arange(L.COUNT)
+    rf, ri = np.zeros(F_SIZE), np.full(I_SIZE, -1, dtype=np.int64)
+    vec = np.zeros((N_VEC, 3))          # rest vectors
+    for j, terms in enumerate(_TERMS):
+        for n, (w, i) in enumerate(terms):
+            rf[F_VEC_W + j * N_TERMS + n] = w
+            ri[I_VEC_LM + j * N_TERMS + n] = perm[i]
+            vec[j] += w * mk[i]
+    sign = np.array([-1.0 if cfg.mirror else 1.0, -1.0, -1.0])
+    rf[F_SIGN:F_SIGN + 3] = sign
+    rf[F_BASIS_R:F_BASIS_R + 63] = _snap(_np_frame(vec[V_PRIM:V_PRIM + 7], vec[V_SEC:V_SEC + 7])).ravel()
+    u0, f0 = _unit(vec[V_UPPER:V_UPPER + 4]), _unit(vec[V_LOWER:V_LOWER + 4])
+    h = np.array([lm[5] for lm in _LIMBS])
+    h = _unit(h - (h * u0).sum(-1, keepdims=True) * u0)
+    hinge = _unit(h - (h * f0).sum(-1, keepdims=True) * f0)
+    R = np.stack((u0, h, np.cross(u0, h)), axis=-1)           # (4, 3, 3) columns
+    blend = np.radians([cfg.arm_roll_blend_deg] * 2 + [cfg.leg_roll_blend_deg] * 2)
+    for off, value in ((F_LIMB_R, np.swapaxes(R, 1, 2)), (F_LIMB_G, np.einsum("kji,kj->ki", R, np.cross(hinge, f0))),
+                       (F_LIMB_F, np.einsum("kji,kj->ki", R, f0)), (F_LIMB_HINGE, hinge), (F_LIMB_REF, h),
+                       (F_LIMB_ALT, np.cross(u0, h)), (F_LIMB_U0, u0), (F_LIMB_F0, f0),
+                       (F_LIMB_LO, np.sin(blend[:, 0])), (F_LIMB_INV_SPAN, 1.0 / (np.sin(blend[:, 1]) - np.sin(blend[:, 0]))),
+                       (F_LIMB_MAX, np.radians([cfg.elbow_max_deg] * 2 + [cfg.knee_max_deg] * 2)),
+                       (F_LIMB_KNEE, [0.0, 0.0, 1.0, 1.0])):
+        v = _snap(value).ravel()
+        rf[off:off + len(v)] = v
+    rf[F_REST_X:F_REST_X + 3 * L.COUNT] = (mk * sign)[perm].ravel()
+    sigma, q = landmark_noise()
+    rf[F_SIGMA:F_SIGMA + L.COUNT] = sigma          # (raw indices: left and right alike)
+    rf[F_Q:F_Q + 3 * L.COUNT] = np.repeat(q * cfg.smoothing_strength, 3)
+    legs = [np.linalg.norm(mk[L.LEFT_KNEE] - mk[L.LEFT_HIP]) + np.linalg.norm(mk[L.LEFT_ANKLE] - mk[L.LEFT_KNEE]),
+            np.linalg.norm(mk[L.RIGHT_KNEE] - mk[L.RIGHT_HIP]) + np.linalg.norm(mk[L.RIGHT_ANKLE] - mk[L.RIGHT_KNEE])]
+    rf[F_LEG_CHAIN] = np.mean(legs)
+    rf[F_GROUND_OFFSET] = np.mean(mk[list(_FEET), 1])
+    rest_hips = skel.rest[0].astype(np.float64)
+    rf[F_REST_HIPS:F_REST_HIPS + 3] = rest_hips
+    rf[F_ABOVE:F_ABOVE + 3] = rest_hips - 0.5 * (mk[L.LEFT_HIP] + mk[L.RIGHT_HIP])
+    torso = [ix[n] for n in ("spine", "chest", "upperChest") if n in ix]
+    neck = ix.get("neck", -1)
+    rf[F_EXP:F_EXP + 3] = (1.0 / max(len(torso), 1), cfg.neck_share, 1.0 - cfg.neck_share if neck >= 0 else 1.0)
+    rf[F_FOOT_ROLL_W] = cfg.foot_roll_weight
+    rf[F_HYPER] = math.sin(math.radians(cfg.elbow_hyperextension_deg))
+    rf[F_VIS_THR] = cfg.visibility_threshold
+    rf[F_HOLD] = cfg.hold_seconds
+    rf[F_EASE] = cfg.hold_seconds + cfg.ease_seconds
+    rf[F_MAX_COORD] = MAX_COORD
+
+    ri[I_B] = B
+    ri[I_GROUNDING] = int(cfg.grounding)
+    ri[I_FILTER] = int(cfg.smoothed)
+    ri[I_LAG] = cfg.smoothing_lag if cfg.smoothed else 0
+    ri[I_TORSO:I_TORSO + len(torso)] = torso
+    ri[I_NECK], ri[I_HEAD] = neck, ix["head"]
+    for k, (s, a, b, c, joints, _) in enumerate(_LIMBS):
+        ri[I_LIMB_BONES + 3 * k:I_LIMB_BONES + 3 * k + 3] = (ix[s + a], ix[s + b], ix[s + c])
+        ri[I_LIMB_VIS + 3 * k:I_LIMB_VIS + 3 * k + 3] = perm[list(joints)]
+    ri[I_FOOT_VIS:I_FOOT_VIS + 4] = perm[list(_FEET)]
+    # Visibility gates: which landmarks must be seen for each bone's rotation to count.
+    trunk = [L.LEFT_HIP, L.RIGHT_HIP, L.LEFT_SHOULDER, L.RIGHT_SHOULDER]
+    face = [L.LEFT_EAR, L.RIGHT_EAR, L.NOSE, L.LEFT_EYE, L.RIGHT_EYE]
+    groups: dict[int, list[int]] = {}
+    for n, i in ix.items():
+        if n in ("hips", "spine", "chest", "upperChest"):
+            groups[i] = trunk
+        elif n in ("neck", "head"):
+            groups[i] = trunk + face
+    for s, a, b, c, (ja, jb, jc), _ in _LIMBS:
+        end = (L.INDEX[f"{s}_index"], L.INDEX[f"{s}_pinky"]) if c == "Hand" else \
+            (L.INDEX[f"{s}_heel"], L.INDEX[f"{s}_foot_index"])
+        groups[ix[s + a]], groups[ix[s + b]], groups[ix[s + c]] = [ja, jb], [jb, jc], [jc, *end]
+    for i, g in groups.items():
+        ri[I_GATE + i * N_GATE:I_GATE + i * N_GATE + len(g)] = perm[g]
+    return _Rig(rf, ri, tuple(skel.names), rest_hips)
+
+
+#: Landmark coordinates farther than this from the mid-hip (metres) mean no person (MediaPipe's
+#: world landmarks of a real body stay within about 1.5 m of it).
+MAX_COORD = 10.0
+
+
+def _new_state() -> np.ndarray:
+    st = np.zeros(S_SIZE)
+    st[S_T_HIPS] = -math.inf
+    st[S_T_GOOD:S_T_GOOD + B_MAX] = -math.inf
+    st[S_LAST_GOOD + 3:S_LAST_GOOD + 4 * B_MAX:4] = 1.0      # identity
+    return st
 
 
 class Solver:
     """Landmarks → poses, keeping roll and sign continuity and the filter state between calls.
 
     ``solve`` takes one frame (the live path); ``solve_many``/``solve_rows`` take a whole sequence
-    (the batch path). Both continue from the same state and give the same numbers.
+    (the batch path: the same step in a compiled loop, then the lag's flush). Both continue from the
+    same state and give the same numbers, except ``smoothing="offline"``, which smooths each whole
+    sequence given to the batch path at once (``solve`` then filters live).
     """
 
     def __init__(self, skeleton: Skeleton, config: SolverConfig | None = None):
         self.skeleton = skeleton
         self.config = config or SolverConfig()
-        self._rig = _Rig(skeleton, self.config)
-        # Traced up front (~50 ms), so the first live frame costs what the others do.
-        self._kernels = _LiveKernels(self._rig, self.config)
+        self._rig = _build_rig(skeleton, self.config)
+        self._zeros = np.zeros((L.COUNT, 5))
+        # Compile (first run) or load from numba's cache now, so the first live frame never stalls
+        # (the batch path's loop loads on its first use).
+        self.reset()
+        self.solve(LandmarkFrame(0.0, None))
+        self.flush()
         self.reset()
 
     def reset(self) -> None:
-        c = self.config
-        self._state = _State(filt=OneEuroFilter(c.min_cutoff, c.beta, c.d_cutoff) if c.smoothing else None)
+        """Forget every frame seen: the next one starts afresh."""
+        self._st = _new_state()
+        self._kf, self._hist, self._meta = filters.fixed_lag_state(3 * L.COUNT, self._rig.ri[I_LAG])
+
+    @property
+    def held(self) -> int:
+        """Frames taken in but not yet out (a fixed lag filling)."""
+        return int(self._meta[filters.M_PUSHED] - self._meta[filters.M_EMITTED]) if self._rig.ri[I_FILTER] else 0
+
+    def _pose(self, out: np.ndarray, t: float, tracked: bool, y: float) -> Pose:
+        hips = self._rig.rest_hips.copy()
+        hips[1] = y
+        return Pose(t, bool(tracked), self._rig.names, out, hips)
 
     # -- live path ----------------------------------------------------------------------------
 
-    def solve(self, frame: LandmarkFrame) -> Pose:
-        rig, st = self._rig, self._state
-        t = float(frame.t)
+    def solve(self, frame: LandmarkFrame) -> Pose | None:
+        """One frame in, one pose out: this frame's, or with a fixed lag the one that many frames
+        back (None while the lag fills)."""
+        rig = self._rig
         rows = frame.world
-        X = None
-        if rows is not None:
-            cols, vis = rig.columns(rows.shape[1])
-            X = rows.take(cols)
-            # x·x is finite unless an entry is not (or absurdly large: then ask exactly).
-            if not math.isfinite(X @ X) and not np.isfinite(X).all():
-                X = None                     # NaN/inf landmarks: "no person", never a NaN pose
-        tracked = X is not None
-        if tracked:
-            if st.filt is not None:
-                X = st.filt(t, X)
-            st.last_x = X
-            thr = self.config.visibility_threshold
-            if rows.take(vis).min() >= thr:     # (a NaN visibility fails here too)
-                seen, good = rig.all_seen, rig.all_good
-            else:
-                seen = rows[:, 3] >= thr
-                good = ((~seen) @ rig.gate == 0).tolist()
-                seen = seen.tolist()
-        else:
-            X = st.last_x if st.last_x is not None else rig.rest_x
-            seen, good = rig.not_seen, [False] * rig.B
-        local, hips_y = self._solve_one(t, rig.M.dot(X).tolist(), seen, good)
-        q = np.fromiter(chain.from_iterable(local), np.float64, 4 * rig.B).reshape(rig.B, 4)
-        if st.prev_out is not None:     # sign continuity: dot ≥ 0 with the previous output
-            np.negative(q, out=q, where=(q * st.prev_out) @ rig.ones4 < 0.0)
-        st.prev_out = q.copy()
-        hips = rig.rest_hips_a.copy()
-        hips[1] = hips_y
-        return Pose(t, tracked, rig.names, q, hips)
+        tracked = rows is not None
+        rows = self._zeros if rows is None else np.ascontiguousarray(rows, dtype=np.float64)
+        out = np.empty((len(rig.names), 4))
+        emitted, t, tracked, y = _step(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta,
+                                       float(frame.t), rows, tracked, False, out)
+        return self._pose(out, t, tracked, y) if emitted else None
 
-    def _solve_one(self, t: float, V: list, seen: list, good: list) -> tuple[list, float]:
-        """One frame on floats: V the 26 landmark vectors (x, y, z one after the other, VRM1
-        axes), seen the raw landmarks' visibility,
-        good each bone's gate. Returns the B local rotations and the hips height."""
-        rig, cfg, st, m = self._rig, self.config, self._state, SCALAR
-        K = self._kernels
-        if good is rig.all_good and st.roll is not None and st.last_good is not None:
-            local, (g, have), st_u, st_r, odd = K.steady(V, st.prev_u, st.roll)
-            if not odd:
-                st.prev_u, st.roll = st_u, st_r
-                st.last_good, st.t_good = local, [t] * rig.B
-                if have:
-                    st.hips_y, st.t_hips = g, t
-                    return local, g
-                return local, self._hips_idle(t)
-        qw, (share, neck, head) = K.bases(V[:42])
-        q_hips, q_top = qw[0], qw[1]
-        local = rig.trunk_pose(q_hips, share, neck, head)
-
-        prev_u = st.prev_u if st.prev_u is not None else [None] * 4
-        roll = st.roll if st.roll is not None else [None] * 4
-        legs, legs_ok = [0.0, 0.0], [0.0, 0.0]
-        fv = rig.foot_vis_l
-        for k in range(4):
-            c = rig.limbs[k]
-            parent = q_top if k < 2 else q_hips
-            ia, ib, ic = rig.limb_vis_l[k]
-            plane_ok = seen[ia] and seen[ib] and seen[ic]
-            pu = prev_u[k]
-            U = V[42 + 3 * k:45 + 3 * k]
-            if not (seen[ia] and seen[ib]):   # hold the last seen direction (the transport is then identity)
-                U = pu if pu is not None else quat.rotate_parts(parent, c.u0)
-            u, f, length, n, w = K.pre[k](U, V[54 + 3 * k:57 + 3 * k], parent, 1.0 if plane_ok else 0.0)
-            if pu is None:
-                pu = u
-            carry = 1.0 - w
-            bx, by, bz = w * n[0], w * n[1], w * n[2]
-            if k >= 2:
-                # A straight leg also has the foot: the ankle barely twists, so the knee's hinge
-                # axis follows the foot's lateral axis. Pull the carried roll toward it.
-                if plane_ok and seen[fv[2 * k - 4]] and seen[fv[2 * k - 3]]:
-                    wf = cfg.foot_roll_weight * (1.0 - w)
-                    carry *= 1.0 - wf
-                    fr = quat.rotate_parts(qw[3 + k], c.ref)
-                    bx, by, bz = bx + wf * fr[0], by + wf * fr[1], bz + wf * fr[2]
-                if plane_ok:
-                    legs[k - 2], legs_ok[k - 2] = length, 1.0
-            if carry == 0.0:      # a bent limb: the hinge plane alone sets the roll
-                r = _perp((bx, by, bz), u)
-            else:
-                if pu[0] * u[0] + pu[1] * u[1] + pu[2] * u[2] < _REVERSED:
-                    r0 = _rest_roll(parent, u, c, m)     # no rotation carries a reversed bone's roll
-                    r = _perp((carry * r0[0] + bx, carry * r0[1] + by, carry * r0[2] + bz), u)
-                else:
-                    r0 = roll[k] if roll[k] is not None else _rest_roll(parent, u, c, m)
-                    r = K.carry_roll(pu, u, r0, carry, (bx, by, bz))
-            prev_u[k], roll[k] = u, r
-            if r[0] * r[0] + r[1] * r[1] + r[2] * r[2] < 1e-12:
-                r = _rest_roll(parent, u, c, m)
-            up, low, end = K.post[k](u, r, f, parent, qw[3 + k])
-            iu, il, ie = rig.limb_bones[k]
-            local[iu], local[il], local[ie] = up, low, end
-        st.prev_u, st.roll = prev_u, roll
-
-        # Low visibility: hold the last good local rotation, then ease to rest.
-        hold, ease = cfg.hold_seconds, cfg.hold_seconds + cfg.ease_seconds
-        if st.last_good is None:
-            st.last_good, st.t_good = list(rig.identity), [-math.inf] * rig.B
-        if all(good):
-            st.last_good, st.t_good = list(local), [t] * rig.B
-        else:
-            lg, tg = st.last_good, st.t_good
-            for i in range(rig.B):
-                if good[i]:
-                    lg[i], tg[i] = local[i], t
-                else:
-                    local[i] = quat.power_parts(lg[i], 1.0 - _ease(t - tg[i], hold, ease, m), m)
-        if cfg.grounding:
-            g, have = K.ground((V[67], V[70], V[73], V[76]),
-                               (seen[fv[0]], seen[fv[1]], seen[fv[2]], seen[fv[3]]), legs, legs_ok, q_hips)
-            if have:
-                st.hips_y, st.t_hips = g, t
-                return local, g
-        return local, self._hips_idle(t)
-
-    def _hips_idle(self, t: float) -> float:
-        """Hips height on a frame without a grounded foot: the last one, easing to rest."""
-        cfg, st, y = self.config, self._state, self._rig.rest_hips[1]
-        if not cfg.grounding:
-            return y
-        return st.hips_y + (y - st.hips_y) * _ease(t - st.t_hips, cfg.hold_seconds,
-                                                   cfg.hold_seconds + cfg.ease_seconds, SCALAR)
+    def flush(self) -> list[Pose]:
+        """The poses still held back by a fixed smoothing lag, at the end of a stream (oldest
+        first, each smoothed with the frames after it that came)."""
+        rig, poses = self._rig, []
+        while True:
+            out = np.empty((len(rig.names), 4))
+            emitted, t, tracked, y = _step(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta,
+                                           0.0, self._zeros, False, True, out)
+            if not emitted:
+                return poses
+            poses.append(self._pose(out, t, tracked, y))
 
     # -- batch path ---------------------------------------------------------------------------
 
@@ -734,194 +879,56 @@ class Solver:
     def solve_rows(self, t: np.ndarray, rows: np.ndarray, tracked: np.ndarray | None = None
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """A sequence as arrays: times ``(N,)``, MediaPipe world rows ``(N, 33, ≥4)`` (x, y, z,
-        visibility), and which frames have a person. Rows with NaN/inf landmarks count as no
-        person. Returns local rotations ``(N, B, 4)``, hips positions ``(N, 3)`` and ``tracked``."""
-        t = np.asarray(t, dtype=np.float64)
-        rows = np.asarray(rows, dtype=np.float64)
+        visibility), and which frames have a person. Rows with NaN/inf or far-off landmarks count
+        as no person. Returns local rotations ``(N, B, 4)``, hips positions ``(N, 3)`` and
+        ``tracked``, one for each frame in: a fixed lag is flushed at the end (frames that earlier
+        ``solve`` calls still hold must be taken with ``flush`` first)."""
+        if self.held:
+            raise ValueError("the solver holds frames from earlier solve() calls: flush() them first")
+        t = np.ascontiguousarray(t, dtype=np.float64)
+        rows = np.ascontiguousarray(rows, dtype=np.float64)
         n = len(t)
-        tracked = np.ones(n, dtype=bool) if tracked is None else np.asarray(tracked, dtype=bool).copy()
-        rig, filt = self._rig, self._state.filt
-        local = np.empty((n, rig.B, 4))
-        hips = np.empty((n, 3))
-        step = _even_step(n, BATCH_CHUNK)
-        # One pass at a time from the rows to the poses, so each stage reads what the one before
-        # left in cache. The pass reads its inputs coordinate by coordinate: (3E, n) rows, seen
-        # as (n, 3E) (one buffer for all passes).
-        XT = np.empty((3 * len(rig.used), min(step, n)))
-        for s in range(0, n, step):
-            e = min(s + step, n)
-            X, vis = rig.inputs(rows[s:e])                            # (n, 3E), (n, 33)
-            tr = tracked[s:e]
-            # x·x is finite unless an entry is not (or absurdly large: then ask exactly).
-            finite = np.isfinite(np.einsum("ij,ij->i", X, X))
-            if not finite.all():
-                finite |= np.isfinite(X).all(axis=1)
-            tr &= finite
-            seen = vis >= self.config.visibility_threshold
-            seen &= tr[:, None]                                       # (n, 33)
-            Xp = XT[:, :e - s].T
-            if filt is not None:
-                tk = np.flatnonzero(tr)
-                fstep = _even_step(len(tk), FILTER_CHUNK)
-                for f in range(0, len(tk), fstep):
-                    part = tk[f:f + fstep]
-                    if part[-1] - part[0] == len(part) - 1:   # a run of tracked frames: slices, no gather
-                        part = slice(part[0], part[-1] + 1)
-                        filt.run(t[s:e][part], X[part], Xp[part])
-                    else:
-                        Xp[part] = filt.run(t[s:e][part], X[part])
-            else:
-                Xp[...] = X
-            local[s:e], hips[s:e] = self._solve_chunk(t[s:e], Xp, seen, tr)
-        return local, hips, tracked
+        tracked = np.ones(n, dtype=bool) if tracked is None else np.array(tracked, dtype=bool)
+        rig = self._rig
+        if self.config.smoothing == "offline" and n:
+            rows, rig = self._smooth_offline(t, rows, tracked), self._offline_rig()
+        return self._solve_rows(t, rows, tracked, rig)
 
-    def _solve_chunk(self, t: np.ndarray, X: np.ndarray, seen: np.ndarray, tracked: np.ndarray):
-        """Frames ``t (n,)`` with filtered inputs ``X (n, 3E)`` and which landmarks are seen
-        ``(n, 33)``."""
-        rig, cfg, st, m = self._rig, self.config, self._state, ARRAY
-        n, B = len(t), rig.B
-        tk = np.flatnonzero(tracked)
-        # Frames without a person see the last tracked input (or the rest pose).
-        last = _last_seen(tracked)
-        if not tracked.all():
-            X[last < 0] = st.last_x if st.last_x is not None else rig.rest_x
-            X[last >= 0] = X[last[last >= 0]]
-        if len(tk):
-            st.last_x = X[tk[-1]].copy()
-        K = self._kernels
-        # The 26 vectors' components in VRM1 axes, x, y, z of each in turn (as rig.M makes them):
-        # one product per axis, of the signed weights and that axis's block of input rows.
-        XT, E = X.T, len(rig.used)
-        V3 = [np.dot(Wc, XT[c * E:(c + 1) * E]) for c, Wc in enumerate(rig.W_axes)]
-        V = [V3[c][k] for k in range(len(rig.W)) for c in range(3)]
-        qw, (share, neck, head) = K.bases.array(V[:42])
-        q_hips = qw[0]
-        out = np.empty((B, 4, n))
-        for i in rig.rest_bones:
-            out[i] = np.array(rig.identity[i])[:, None]
+    def _offline_rig(self) -> _Rig:
+        rig = self._rig
+        ri = rig.ri.copy()
+        ri[I_FILTER] = ri[I_LAG] = 0
+        return _Rig(rig.rf, ri, rig.names, rig.rest_hips)
 
-        def put(i, q):
-            for j in range(4):
-                out[i, j] = q[j]
+    def _smooth_offline(self, t: np.ndarray, rows: np.ndarray, tracked: np.ndarray) -> np.ndarray:
+        """The rows with their landmarks smoothed forward and backward over the whole sequence
+        (``core.filters.rts_smooth``); frames without a person are gaps the smoother bridges."""
+        n = len(t)
+        xyz = rows[:, :, :3]
+        ok = tracked & np.all(np.abs(xyz) <= MAX_COORD, axis=(1, 2))     # (NaN fails too)
+        Z = np.where(ok[:, None, None], xyz, np.nan).reshape(n, 3 * L.COUNT)
+        R = np.empty((n, 3 * L.COUNT))
+        rf = self._rig.rf
+        sigma = rf[F_SIGMA:F_SIGMA + L.COUNT]
+        for i in range(n):
+            filters.measurement_variance(sigma, np.ascontiguousarray(rows[i, :, 3]), R[i])
+        smoothed = np.empty_like(Z)
+        filters.rts_smooth(t, Z, R, rf[F_Q:F_Q + 3 * L.COUNT], smoothed)
+        out = rows.copy()
+        out[ok, :, :3] = smoothed.reshape(n, L.COUNT, 3)[ok]
+        return out
 
-        for i, q in enumerate(rig.trunk_pose(q_hips, share, neck, head)):
-            if q is not rig.identity[i]:
-                put(i, q)
-
-        # Limbs: each through its kernels, the roll recurrence for all four at once ((4, n) arrays).
-        c = rig.limbs_a
-        parents = [qw[1], qw[1], qw[0], qw[0]]
-        parent = tuple(np.stack([p_[j] for p_ in parents]) for j in range(4))
-        sT = seen.T
-        va, vb, vc = rig.limb_vis.T
-        valid = sT[va] & sT[vb]
-        plane_ok = valid & sT[vc]
-        if st.prev_u is not None:
-            start = np.array(st.prev_u).T                               # (3, 4)
-        else:
-            start = np.array(quat.rotate_parts(tuple(q[:, 0:1] for q in parent), c.u0))[..., 0]
-        pre = []
-        for k in range(4):
-            U = V[42 + 3 * k:45 + 3 * k]
-            if not valid[k].all():     # hold the last seen direction (the transport is then identity)
-                idx = _last_seen(valid[k])
-                U = np.where(idx >= 0, np.array(U)[:, np.maximum(idx, 0)], start[:, k:k + 1])
-            # (In the kernel's buffers: read in this chunk only.)
-            pre.append(K.pre[k].array(tuple(U), tuple(V[54 + 3 * k:57 + 3 * k]), parents[k], plane_ok[k] * 1.0))
-        u, f, nrm = (tuple(np.stack([p_[i][j] for p_ in pre]) for j in range(3)) for i in (0, 1, 3))
-        length = [p_[2] for p_ in pre]
-        w = np.stack([p_[4] for p_ in pre])
-        pu = start if st.prev_u is not None else np.array([uc[:, 0] for uc in u])
-        fv = rig.foot_vis
-        foot = plane_ok[2:] & sT[fv[[0, 2]]] & sT[fv[[1, 3]]]
-        wf = np.zeros((4, n))
-        wf[2:] = cfg.foot_roll_weight * (1.0 - w[2:]) * foot
-        carry = (1.0 - w) * (1.0 - wf)
-        # The feet's pull (legs only: the arms' weight is 0).
-        fr = quat.rotate_parts(tuple(np.stack((qw[5][j], qw[6][j])) for j in range(4)), tuple(x[2:] for x in c.ref))
-        b = tuple(w * nc for nc in nrm)
-        for bc, frc in zip(b, fr):
-            bc[2:] += wf[2:] * frc
-        # The roll as a complex number in a plane frame (p, q) ⊥ u of each frame: the recurrence
-        # r_t = carry·T_t r_{t−1} + b_t then becomes z_t = carry·e^{iφ_t} z_{t−1} + b_t, solved in
-        # closed form. Any p ⊥ u will do: T_t p_{t−1} in frame t's (p, q) gives e^{iφ_t}.
-        u1 = tuple(np.concatenate((p0[:, None], uc), axis=1) for p0, uc in zip(pu, u))   # (4, n+1)
-        p, q = K.plane.array(u1)
-        p1, q1 = tuple(x[:, 1:] for x in p), tuple(x[:, 1:] for x in q)
-        ar, ai, br, bi, rev = K.roll_terms.array(tuple(x[:, :-1] for x in u1), u, tuple(x[:, :-1] for x in p),
-                                                 p1, q1, carry, b)
-        if st.roll is not None:
-            r0 = np.array(st.roll).T
-        else:
-            r0 = np.array(_rest_roll(tuple(x[:, :1] for x in parent), tuple(x[:, :1] for x in u), c, m))[..., 0]
-        p0, q0 = tuple(x[:, 0] for x in p), tuple(x[:, 0] for x in q)
-        z0 = _dot(r0, p0) + 1j * _dot(r0, q0)
-        a = ar + 1j * ai
-        bz = br + 1j * bi
-        if rev.any():       # a bone that reversed restarts from its rest roll (as on the live path)
-            rr = _rest_roll(parent, u, c, m)
-            bz = np.where(rev, bz + carry * (_dot(rr, p1) + 1j * _dot(rr, q1)), bz)
-            a = np.where(rev, 0.0, a)
-        z = linear_recurrence(a.T, bz.T, z0).T
-        zr, zi = z.real, z.imag
-        r = tuple(zr * pc + zi * qc for pc, qc in zip(p1, q1))
-        st.prev_u = [tuple(float(x[k, -1]) for x in u) for k in range(4)]
-        st.roll = [tuple(float(x[k, -1]) for x in r) for k in range(4)]
-        weak = zr * zr + zi * zi < 1e-12
-        if weak.any():
-            r = tuple(np.where(weak, fb, rc) for fb, rc in zip(_rest_roll(parent, u, c, m), r))
-        for k in range(4):
-            bones = K.post[k].array(tuple(x[k] for x in u), tuple(x[k] for x in r), tuple(x[k] for x in f),
-                                    parents[k], qw[3 + k])
-            for i, q in zip(rig.limb_bones[k], bones):
-                put(i, q)
-
-        # Low visibility: hold the last good local rotation, then ease to rest.
-        good = None if seen.all() else (np.dot(~seen, rig.gate) == 0).T     # (B, n)
-        if st.last_good is None:
-            st.last_good, st.t_good = list(rig.identity), [-math.inf] * B
-        hold, ease = cfg.hold_seconds, cfg.hold_seconds + cfg.ease_seconds
-        if good is not None and not good.all():
-            idx = _last_seen(good)
-            have = idx >= 0
-            i0 = np.maximum(idx, 0)
-            iB = np.arange(B)[:, None]
-            lg = np.array(st.last_good)
-            held = tuple(np.where(have, out[:, j][iB, i0], lg[:, j:j + 1]) for j in range(4))
-            t_held = np.where(have, t[i0], np.array(st.t_good)[:, None])
-            eased = quat.power_parts(held, 1.0 - _ease(t - t_held, hold, ease, m), m)
-            for j in range(4):
-                out[:, j] = np.where(good, out[:, j], eased[j])
-            st.last_good = [tuple(float(x[i, -1]) for x in held) for i in range(B)]
-            st.t_good = [float(x) for x in t_held[:, -1]]
-        else:
-            st.last_good = [tuple(x) for x in out[:, :, -1].tolist()]
-            st.t_good = [float(t[-1])] * B
-        # Sign continuity: each flip changes the sign of everything after it.
-        flips = np.empty((B, n), dtype=bool)
-        np.less(np.einsum("bjn,bjn->bn", out[:, :, 1:], out[:, :, :-1]), 0.0, out=flips[:, 1:])
-        flips[:, 0] = (out[:, :, 0] * st.prev_out).sum(1) < 0.0 if st.prev_out is not None else False
-        turned = np.flatnonzero(flips.any(axis=1))      # bones whose sign changes somewhere (few)
-        if len(turned):
-            out[turned] *= (1.0 - 2.0 * (np.cumsum(flips[turned], axis=1) & 1))[:, None, :]
-        st.prev_out = out[:, :, -1].copy()
-
+    def _solve_rows(self, t, rows, tracked, rig):
+        n = len(t)
+        local = np.empty((n, len(rig.names), 4))
+        hips_y, t_out = np.empty(n), np.empty(n)
+        _run(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta, t, rows, tracked, local, t_out, hips_y)
         hips = np.empty((n, 3))
         hips[:] = rig.rest_hips
-        if cfg.grounding:
-            ok = plane_ok[2:] * 1.0
-            y, have = K.ground.array(tuple(V[3 * 22 + 1:3 * 26:3]), tuple(sT[fv]), (length[2], length[3]),
-                                     (ok[0], ok[1]), q_hips)
-            idx = _last_seen(have)
-            seen_y = idx >= 0
-            y_held = np.where(seen_y, y[np.maximum(idx, 0)], st.hips_y)
-            t_held = np.where(seen_y, t[np.maximum(idx, 0)], st.t_hips)
-            e = _ease(t - t_held, hold, ease, m)
-            hips[:, 1] = np.where(have, y, y_held + (rig.rest_hips[1] - y_held) * e)
-            st.hips_y, st.t_hips = float(y_held[-1]), float(t_held[-1])
-        return out.transpose(2, 0, 1), hips
+        hips[:, 1] = hips_y
+        return local, hips, tracked
 
 
 def solve_batch(frames: list[LandmarkFrame], skeleton: Skeleton, config: SolverConfig | None = None) -> list[Pose]:
-    """Offline path: the same result as feeding ``Solver.solve`` frame by frame."""
+    """Offline path: a whole sequence through one Solver."""
     return Solver(skeleton, config).solve_many(frames)

@@ -178,14 +178,12 @@ def test_a_straight_limb_reversed_in_one_frame_stays_finite_and_consistent(turn)
 
 
 @pytest.mark.parametrize("avatar", list(AVATARS))
-@pytest.mark.parametrize("cfg", [SolverConfig(), NOISE_FREE, SolverConfig(mirror=True, grounding=False)],
-                         ids=["smoothing", "no-smoothing", "mirror"])
-def test_live_path_equals_batch_path(avatar, cfg, monkeypatch):
-    """Frame by frame (floats) and whole-sequence (arrays, closed-form recurrences) agree, across
-    the batch's chunk boundaries, visibility gaps, lost and NaN frames and repeated timestamps."""
-    import core.solver as solver_module
-    monkeypatch.setattr(solver_module, "BATCH_CHUNK", 64)
-    monkeypatch.setattr(solver_module, "FILTER_CHUNK", 48)
+@pytest.mark.parametrize("cfg", [SolverConfig(), NOISE_FREE, SolverConfig(mirror=True, grounding=False),
+                                 SolverConfig(smoothing_lag=2, smoothing_strength=0.5)],
+                         ids=["smoothing", "no-smoothing", "mirror", "lag"])
+def test_live_path_equals_batch_path(avatar, cfg):
+    """Frame by frame and whole-sequence (the compiled loop) agree, across visibility gaps, lost
+    and NaN frames and repeated timestamps, and either continues where the other stopped."""
     skel = skeleton(avatar)
     rng = np.random.default_rng(5)
     t, truth = random_motion(skel, 6.0, 30.0, rng)
@@ -194,22 +192,62 @@ def test_live_path_equals_batch_path(avatar, cfg, monkeypatch):
     rows[40:50, 25:33, 3] = 0.1        # legs out of view for a while
     rows[60:66, [13, 15, 17, 19], 3] = 0.2   # the left forearm too
     rows[90, 14, 1] = np.nan
+    rows[95, 3, 2] = 1e200             # an absurd coordinate: no person, never a NaN pose
     frames = frames_of(t, rows)
     frames[70] = LandmarkFrame(frames[70].t, None)
     live = Solver(skel, cfg)
-    lp = [live.solve(f) for f in frames]
+    lp = [p for f in frames if (p := live.solve(f)) is not None] + live.flush()
     bp = solve_batch(frames, skel, cfg)
+    assert len(lp) == len(bp) == len(frames)
+    assert [p.t for p in lp] == [f.t for f in frames]
     a, b = np.stack([p.rotations for p in lp]), np.stack([p.rotations for p in bp])
-    assert np.abs(a - b).max() < 1e-9
-    assert np.abs(np.stack([p.hips_position for p in lp]) - np.stack([p.hips_position for p in bp])).max() < 1e-9
-    assert [p.tracked for p in lp] == [p.tracked for p in bp] and not lp[70].tracked and not lp[90].tracked
-    # Either path continues where the other stopped.
+    assert np.all(np.isfinite(a)) and np.abs(a - b).max() < 1e-12
+    assert np.abs(np.stack([p.hips_position for p in lp]) - np.stack([p.hips_position for p in bp])).max() < 1e-12
+    assert [p.tracked for p in lp] == [p.tracked for p in bp]
+    assert not lp[70].tracked and not lp[90].tracked and not lp[95].tracked and lp[89].tracked
+    # Either path continues where the other stopped (a lag's flush ends its window: then the
+    # frames before it are smoothed without the ones after, so only the count matches).
     mixed = Solver(skel, cfg)
-    m = [p.rotations for p in mixed.solve_many(frames[:100])] + [mixed.solve(f).rotations for f in frames[100:]]
-    assert np.abs(np.stack(m) - a).max() < 1e-9
+    m = [p.rotations for p in mixed.solve_many(frames[:100])]
+    m += [p.rotations for f in frames[100:] if (p := mixed.solve(f)) is not None] + [p.rotations for p in mixed.flush()]
+    assert len(m) == len(frames) and (cfg.smoothing_lag or np.abs(np.stack(m) - a).max() < 1e-12)
     mixed = Solver(skel, cfg)
-    m = [mixed.solve(f).rotations for f in frames[:100]] + [p.rotations for p in mixed.solve_many(frames[100:])]
-    assert np.abs(np.stack(m) - a).max() < 1e-9
+    m = [p.rotations for f in frames[:100] if (p := mixed.solve(f)) is not None] + [p.rotations for p in mixed.flush()]
+    m += [p.rotations for p in mixed.solve_many(frames[100:])]
+    assert len(m) == len(frames) and (cfg.smoothing_lag or np.abs(np.stack(m) - a).max() < 1e-12)
+
+
+def test_the_step_gives_the_same_numbers_uncompiled(tmp_path):
+    """The per-frame step is plain Python that numba compiles: run uncompiled
+    (``NUMBA_DISABLE_JIT=1``) it gives the same poses on a short noisy clip with gaps."""
+    import os
+    import subprocess
+    import sys
+    skel = default_skeleton()
+    rng = np.random.default_rng(8)
+    t, truth = random_motion(skel, 1.0, 30.0, rng)
+    rows = with_visibility(pose_landmarks(skel, truth) + rng.normal(0, 0.01, (len(t), 33, 3)))
+    rows[10:14, 25:33, 3] = 0.1
+    np.savez(tmp_path / "in.npz", t=t, rows=rows)
+    script = (
+        "import sys, numpy as np\n"
+        "from core.skeleton import default_skeleton\n"
+        "from core.solver import Solver, SolverConfig\n"
+        "d = np.load(sys.argv[1])\n"
+        "out = {}\n"
+        "for lag in (0, 1):\n"
+        "    s = Solver(default_skeleton(), SolverConfig(smoothing_lag=lag))\n"
+        "    loc, hips, tr = s.solve_rows(d['t'], d['rows'])\n"
+        "    out[f'loc{lag}'], out[f'hips{lag}'] = loc, hips\n"
+        "np.savez(sys.argv[2], **out)\n")
+    root = Path(__file__).resolve().parents[1]
+    for jit in ("0", "1"):
+        env = dict(os.environ, NUMBA_DISABLE_JIT=jit, PYTHONPATH=str(root))
+        subprocess.run([sys.executable, "-c", script, str(tmp_path / "in.npz"), str(tmp_path / f"jit{jit}.npz")],
+                       check=True, env=env, cwd=root)
+    a, b = np.load(tmp_path / "jit0.npz"), np.load(tmp_path / "jit1.npz")
+    for k in a.files:
+        assert np.abs(a[k] - b[k]).max() < 1e-12, k
 
 
 def test_empty_and_personless_sequences():
