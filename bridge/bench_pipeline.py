@@ -79,9 +79,7 @@ class _Sinks:
 
 def _measure(source, estimator, seconds: float, speed: float, loop: bool, recorders=(), ws=True,
              during=None) -> dict:
-    from bridge.run import warm_up
     skel = default_skeleton()
-    warm_up(skel, SolverConfig())
     sinks = _Sinks(skel, ws)
     tel = Telemetry()
     pipe = Pipeline(source, Solver(skel, SolverConfig()), sinks.outputs, list(recorders), estimator, tel,
@@ -234,7 +232,7 @@ def main(argv: list[str]) -> int:
         try:
             if not Path(a.video).exists():
                 raise SourceUnavailable(f"{a.video} not found")
-            est = load_estimator(None, None, None, smooth=True)
+            est = load_estimator(None, None, None, smooth=False)   # as in `run`: the solver filters
             src = ImageSource(a.video)
             src.open()
             native = None

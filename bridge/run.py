@@ -18,7 +18,6 @@ import sys
 import threading
 from pathlib import Path
 
-import numpy as np
 
 from bridge import config as cfgmod
 from bridge import sources as src
@@ -27,8 +26,6 @@ from bridge.errors import UserError
 from bridge.pipeline import FnOutput, Pipeline, PipelineConfig
 from bridge.recorders import make_recorders
 from bridge.telemetry import Telemetry
-from core.frames import vrm1_to_mediapipe
-from core.landmarks import COUNT, LandmarkFrame
 from core.solver import MAX_SMOOTHING_LAG, Solver, SolverConfig
 from protocols import FormatError
 from protocols.pose_file import PoseHeader
@@ -239,8 +236,7 @@ def run_main(args: argparse.Namespace) -> int:
     recorders: list = []
     telemetry = Telemetry()
     telemetry.set_info(smoothing=smoothing_report(solver_cfg))
-    warm_up(skeleton, solver_cfg)
-    solver = Solver(skeleton, solver_cfg)
+    solver = Solver(skeleton, solver_cfg)     # compiled or loaded from cache now: no first-frame stall
     outputs, closers = [], []
     try:
         if vmc_targets:
@@ -302,17 +298,6 @@ def run_main(args: argparse.Namespace) -> int:
         print(f"posebridge: error: {result.error}", file=sys.stderr)
         return 1
     return 1 if result.recorder_errors else 0
-
-
-def warm_up(skeleton, solver_config: SolverConfig) -> None:
-    """Run a throw-away solver on the rest pose, so the first live frame does not pay for
-    first-call costs (tens of ms) and get dropped behind the next one."""
-    rows = np.ones((COUNT, 5))
-    rows[:, :3] = vrm1_to_mediapipe(skeleton.markers - skeleton.rest[skeleton.index["hips"]])
-    scratch = Solver(skeleton, solver_config)
-    for i in range(3):
-        scratch.solve(LandmarkFrame(i / 30.0, rows.copy(), None))
-    scratch.flush()   # with a smoothing lag, the end-of-stream path too
 
 
 #: Outputs get this long to close after the recordings are final; the stop must stay within 2 s.

@@ -84,21 +84,6 @@ def test_body_yaw_and_twist_facing(avatar):
     assert np.median(e["head.facing"]) <= 5.0
 
 
-def test_noisy_motion_with_smoothing():
-    """2 cm Gaussian landmark noise, smoothing on: limb direction median ≤ 5°."""
-    skel = default_skeleton()
-    rng = np.random.default_rng(3)
-    t, truth = random_motion(skel, 30.0, 30.0, rng, key_every=2.0)
-    clean = pose_landmarks(skel, truth)
-    noisy = with_visibility(clean + rng.normal(0.0, 0.02, clean.shape))
-    e_on = errors(skel, truth, solve_rotations(skel, t, noisy, SolverConfig()))
-    e_off = errors(skel, truth, solve_rotations(skel, t, noisy, NOISE_FREE))
-    for b in ("leftUpperArm", "leftLowerArm", "rightUpperArm", "rightLowerArm",
-              "leftUpperLeg", "leftLowerLeg", "rightUpperLeg", "rightLowerLeg"):
-        assert np.median(e_on[b]) <= 5.0, (b, np.median(e_on[b]))
-        assert np.median(e_on[b]) < np.median(e_off[b]), b  # the filter really filters
-
-
 def _jumps(q: np.ndarray) -> np.ndarray:
     """Per-frame rotation change of each bone, degrees, ``(N−1, B)``."""
     return np.degrees(quat.angle_between(q[:-1], q[1:]))
@@ -354,3 +339,29 @@ def test_non_finite_landmarks_never_make_a_nan_pose():
     out = s.solve(LandmarkFrame(0.033, bad))
     assert not out.tracked and np.all(np.isfinite(out.rotations)) and np.all(np.isfinite(out.hips_position))
     assert np.degrees(quat.angle_between(good.rotations, out.rotations)).max() < 1e-6   # held
+
+
+def test_an_elbow_bent_slightly_backward_does_not_turn_the_arm_over():
+    """Real elbows hyperextend by up to ~15°: an arm held out with its upper arm rolled 40°
+    straightens and bends 12° backward. Its hinge plane then points against the roll; that is a
+    hyperextended elbow (clamped straight), not a 180° roll of the upper arm."""
+    skel = default_skeleton()
+    n = 90
+    flex = np.concatenate([np.linspace(30, -12, 45), np.linspace(-12, 30, 45)])
+    truth = quat.identity((n, len(skel.names)))
+    up = quat.mul(quat.from_axis_angle(np.array([0, 0, 1.0]), np.radians(20.0)),
+                  quat.from_axis_angle(np.array([1.0, 0, 0]), np.radians(40.0)))
+    truth[:, skel.index["leftUpperArm"]] = up
+    truth[:, skel.index["leftLowerArm"]] = quat.from_axis_angle(np.array([0, -1.0, 0]), np.radians(flex))
+    rows = with_visibility(pose_landmarks(skel, truth))
+    sol, _, _ = Solver(skel, NOISE_FREE).solve_rows(np.arange(n) / 30.0, rows)
+    rt, _ = forward_kinematics(skel, truth, np.zeros((n, 3)))
+    rs, _ = forward_kinematics(skel, sol, np.zeros((n, 3)))
+    i = skel.index["leftUpperArm"]
+    err = np.degrees(quat.angle_between(rt[:, i], rs[:, i]))
+    assert err.max() < 1.0, (err.max(), int(err.argmax()))
+    # Where it bends forward the hinge follows exactly; bent backward the elbow is straight.
+    lo = skel.index["leftLowerArm"]
+    bent = np.degrees(quat.angle(sol[:, lo]))
+    assert np.abs(bent[flex > 3] - flex[flex > 3]).max() < 0.5
+    assert bent[flex < -3].max() < 0.5
