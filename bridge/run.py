@@ -25,8 +25,9 @@ from bridge.avatars import DEFAULT_AVATAR, avatar_file, resolve
 from bridge.errors import UserError
 from bridge.pipeline import FnOutput, Pipeline, PipelineConfig
 from bridge.recorders import make_recorders
+from bridge.solving import build_solver
 from bridge.telemetry import Telemetry
-from core.solver import MAX_SMOOTHING_LAG, Solver, SolverConfig
+from core.solver import MAX_SMOOTHING_LAG, SolverConfig
 from protocols import FormatError
 from protocols.pose_file import PoseHeader
 
@@ -236,7 +237,7 @@ def run_main(args: argparse.Namespace) -> int:
     recorders: list = []
     telemetry = Telemetry()
     telemetry.set_info(smoothing=smoothing_report(solver_cfg))
-    solver = Solver(skeleton, solver_cfg)     # compiled or loaded from cache now: no first-frame stall
+    solver = build_solver(skeleton, solver_cfg)
     outputs, closers = [], []
     try:
         if vmc_targets:
