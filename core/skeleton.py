@@ -100,11 +100,23 @@ class Skeleton:
 
 
 def _marker_positions(j: dict[str, np.ndarray], scale: float) -> np.ndarray:
-    """Rest landmark positions from joint positions (those the avatar lacks come from defaults)."""
+    """Rest landmark positions from joint positions (those the avatar lacks come from defaults).
+
+    The solver's rest bases come from these points, so they encode what the T-pose means:
+
+    - hand: basis (mid(index, pinky) − wrist, index − pinky). The hand lies along its middle
+      finger (wrist → MiddleProximal; without one, along the forearm) and the palm faces down: the
+      index and pinky points straddle that axis, on a line across it kept level (⊥ +Y), so a
+      person's level, straight hand maps onto the avatar's T-pose hand whatever its knuckle arc.
+    - foot: basis (toe − heel, ankle − heel). Heel and toe lie on a level sole below the ankle,
+      along the foot's heading (foot → toes seen from above; without toes, +Z), so the sole runs
+      along the ground and the foot's up is +Y, also where the ankle joint sits on the floor.
+    """
     m = np.zeros((L.COUNT, 3))
     head = j["head"]
     for k, off in HEAD_MARKERS.items():
         m[k] = head + scale * np.asarray(off)
+    up, fwd = np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])
     for s, sign in (("left", 1.0), ("right", -1.0)):
         S = s.upper()
         g = lambda name: getattr(L, f"{S}_{name}")  # noqa: E731
@@ -112,25 +124,39 @@ def _marker_positions(j: dict[str, np.ndarray], scale: float) -> np.ndarray:
         m[g("ELBOW")] = j[f"{s}LowerArm"]
         hand = j[f"{s}Hand"]
         m[g("WRIST")] = hand
-        # Along the forearm, across the palm (thumb side forward) and down.
-        ax = hand - j[f"{s}LowerArm"]
-        ax = ax / np.linalg.norm(ax)
-        fwd = np.array([0.0, 0.0, 1.0]) - ax * ax[2]
-        fwd /= np.linalg.norm(fwd)
-        m[g("INDEX")] = j.get(f"{s}IndexProximal", hand + scale * (0.095 * ax + 0.03 * fwd))
-        m[g("PINKY")] = j.get(f"{s}LittleProximal", hand + scale * (0.08 * ax - 0.032 * fwd))
-        m[g("THUMB")] = j.get(f"{s}ThumbProximal", hand + scale * (0.055 * ax + 0.055 * fwd))
+        forearm = (hand - j[f"{s}LowerArm"]) / np.linalg.norm(hand - j[f"{s}LowerArm"])
+        middle = j.get(f"{s}MiddleProximal")
+        ax = forearm if middle is None else (middle - hand) / np.linalg.norm(middle - hand)
+        length = 0.0875 * scale if middle is None else float(np.linalg.norm(middle - hand))
+        # Across the palm, index side forward (VRM T-pose: thumbs forward), level and ⊥ the axis.
+        across = sign * np.cross(ax, up)
+        if np.linalg.norm(across) < 1e-6:       # a hand along ±Y is no T-pose: just ⊥ the axis
+            across = fwd - ax * ax[2]
+        across /= np.linalg.norm(across)
+        index, little = j.get(f"{s}IndexProximal"), j.get(f"{s}LittleProximal")
+        half = 0.031 * scale if index is None or little is None else 0.5 * float(np.linalg.norm(index - little))
+        m[g("INDEX")] = hand + length * ax + half * across
+        m[g("PINKY")] = hand + length * ax - half * across
+        thumb_fwd = (fwd - forearm * forearm[2]) / np.linalg.norm(fwd - forearm * forearm[2])
+        m[g("THUMB")] = j.get(f"{s}ThumbProximal", hand + scale * (0.055 * forearm + 0.055 * thumb_fwd))
         m[g("HIP")] = j[f"{s}UpperLeg"]
         m[g("KNEE")] = j[f"{s}LowerLeg"]
         foot = j[f"{s}Foot"]
         m[g("ANKLE")] = foot
-        ground = 0.02 * scale
-        m[g("HEEL")] = (foot[0], ground, foot[2] - 0.06 * scale)
         toes = j.get(f"{s}Toes")
-        if toes is not None:
-            m[g("FOOT_INDEX")] = (toes[0], ground, toes[2] + 0.07 * scale)
-        else:
-            m[g("FOOT_INDEX")] = (foot[0], ground, foot[2] + 0.2 * scale)
+        if toes is not None and toes[2] - foot[2] > 1e-3 * scale:    # the foot's heading, from above
+            heading = np.array([toes[0] - foot[0], 0.0, toes[2] - foot[2]])
+            heading /= np.linalg.norm(heading)
+            tip = foot + ((toes - foot) @ heading + 0.07 * scale) * heading
+        else:                                                         # no toes: straight ahead
+            heading = fwd
+            tip = foot + 0.2 * scale * heading
+        heel = foot - 0.06 * scale * heading
+        # The sole 2 cm above the floor (y = 0) and at least 4 cm below the ankle, which some
+        # avatars without toes put on the floor itself.
+        sole = min(0.02 * scale, foot[1] - 0.04 * scale)
+        m[g("HEEL")] = (heel[0], sole, heel[2])
+        m[g("FOOT_INDEX")] = (tip[0], sole, tip[2])
     return m
 
 
