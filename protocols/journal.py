@@ -8,6 +8,11 @@ from pathlib import Path
 from typing import IO
 
 
+def json_line(obj: dict) -> str:
+    """One JSON Lines line (compact, ASCII, newline-terminated), as every journal writes it."""
+    return json.dumps(obj, separators=(",", ":")) + "\n"
+
+
 class JsonlJournal:
     """Writes ``header`` as line 1, then :meth:`write_obj` appends one JSON object per line."""
 
@@ -20,7 +25,7 @@ class JsonlJournal:
     def write_obj(self, obj: dict) -> None:
         if self._fh is None:
             raise ValueError(f"{self.path}: journal is closed")
-        self._fh.write(json.dumps(obj, separators=(",", ":")) + "\n")
+        self._fh.write(json_line(obj))
         self._fh.flush()
 
     def close(self) -> None:
