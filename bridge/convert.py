@@ -16,9 +16,10 @@ from bridge.errors import UserError
 from core.landmarks import LandmarkFrame
 from core.pose import Pose
 from core.skeleton import Skeleton
-from core.solver import MAX_SMOOTHING_LAG, SMOOTHING_MODES, SolverConfig, solve_batch
-from protocols.landmarks_file import LandmarkHeader, LandmarkJournal, ReadReport, load_landmarks
-from protocols.pose_file import PoseHeader, PoseJournal, read_pose_file
+from core.solver import MAX_SMOOTHING_LAG, SMOOTHING_MODES, Solver, SolverConfig
+from protocols.landmarks_file import (LandmarkArrays, LandmarkHeader, LandmarkJournal, ReadReport,
+                                      load_landmark_arrays)
+from protocols.pose_file import PoseHeader, PoseJournal, read_pose_file, write_pose_file
 
 OUTPUTS = (".landmarks.jsonl", ".pose.jsonl", ".vrma", ".vrm", ".bvh")
 LANDMARK_INPUTS = (".landmarks.jsonl", ".jsonl", ".json")
@@ -132,6 +133,22 @@ def _write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: P
         raise UserError(f"{path}: unknown output type; use one of {', '.join(OUTPUTS)}")
 
 
+def write_solved(path: str, t, tracked, local, hips, skel: Skeleton, avatar, header: PoseHeader,
+                 fps: float | None = None, tolerance: float | None = None) -> None:
+    """Write a solved sequence, as ``Solver.solve_rows`` returns it (times ``(N,)`` s, tracked,
+    local rotations ``(N, B, 4)`` of ``skel``'s bones, hips ``(N, 3)`` m), to any pose-level output.
+    A pose file is written in bulk; the others take Pose objects."""
+    if _suffix(path, OUTPUTS) == ".pose.jsonl":
+        try:
+            write_pose_file(path, header, t, tracked, tuple(skel.names), local, hips)
+        except OSError as exc:
+            raise UserError(f"cannot write {path}: {exc.strerror or exc}") from None
+        return
+    names = tuple(skel.names)
+    poses = [Pose(float(t[i]), bool(tracked[i]), names, local[i], hips[i]) for i in range(len(t))]
+    write_poses(path, poses, skel, avatar, header, fps, tolerance)
+
+
 def _frames(n: int) -> str:
     return f"{n} frame" + ("" if n == 1 else "s")
 
@@ -167,7 +184,8 @@ def convert_main(args: argparse.Namespace) -> int:
         return 0
 
     if _suffix(inp, LANDMARK_INPUTS):
-        lheader, frames = load_landmarks(inp, args.fps, report)
+        # Read in bulk, as arrays; image rows are kept only where they are written back out.
+        lheader, lm = load_landmark_arrays(inp, args.fps, report, keep_image=out_kind == ".landmarks.jsonl")
         _warn(report, inp)
     else:
         if out_kind == ".landmarks.jsonl":
@@ -175,20 +193,22 @@ def convert_main(args: argparse.Namespace) -> int:
             return convert_to_landmarks(inp, args.output, mode=args.mode, fps=args.fps, threads=args.threads,
                                         provider=args.provider, smooth=cfg.smoothing != "off")
         lheader, frames = _infer(args)
-    if not frames:
+        lm = LandmarkArrays.from_frames(frames)
+    if not len(lm):
         raise UserError(f"{inp}: no usable frames")
 
     if out_kind == ".landmarks.jsonl":
         try:
             with LandmarkJournal(args.output, lheader) as j:
-                for f in frames:
+                for f in lm.frames():
                     j.write(f)
         except OSError as exc:
             raise UserError(f"cannot write {args.output}: {exc.strerror or exc}") from None
     else:
-        poses = solve_batch(frames, skel, cfg)
+        # The whole clip as arrays: the solver's batch path, then the bulk writers.
+        local, hips, tracked = Solver(skel, cfg).solve_rows(lm.t, lm.world, lm.tracked)
         header = PoseHeader(mirror=args.mirror, avatar=avatar_label(args.avatar),
                             extra={"source": lheader.source} if lheader.source else {})
-        write_poses(args.output, poses, skel, avatar, header, args.fps, args.tolerance)
-    print(f"posebridge: wrote {args.output} ({_frames(len(frames))})", file=sys.stderr)
+        write_solved(args.output, lm.t, tracked, local, hips, skel, avatar, header, args.fps, args.tolerance)
+    print(f"posebridge: wrote {args.output} ({_frames(len(lm))})", file=sys.stderr)
     return 0
