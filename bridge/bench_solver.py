@@ -64,6 +64,49 @@ def start_times(cache_dir: str) -> tuple[float, float, float]:
     return a - t0, b - t0, c - t0
 
 
+def bench_convert(n_frames: int = 18000, avatar: str | None = None, rounds: int = 3) -> float:
+    """``posebridge convert X.landmarks.jsonl -o Y.pose.jsonl`` end to end, in this process, through
+    the function the command calls (default settings: offline smoothing): frames per second, the
+    median of ``rounds`` runs after one that loads the compiled code. The input is synthetic motion
+    of ``avatar``'s skeleton (default: the built-in one) with noise, written in a temporary folder
+    in the landmark journal's layout (world and image rows, 5 values each, 6 decimals)."""
+    import contextlib
+    import io
+    import json
+
+    from bridge.convert import add_convert_arguments, convert_main
+    from protocols.landmarks_file import LandmarkHeader
+
+    skel, _ = resolve(avatar)
+    rng = np.random.default_rng(1)
+    t, truth = random_motion(skel, n_frames / 30.0, 30.0, rng)
+    n = len(t)
+    world = with_visibility(pose_landmarks(skel, truth) + rng.normal(0, 0.008, (n, 33, 3)))
+    world[..., 3:] = rng.uniform(0.9, 1.0, (n, 33, 2))
+    image = world.copy()                       # a rough projection, in the image frame's range
+    image[..., :2] = 0.5 + world[..., :2] / 2.5
+    image[..., 2] *= 0.3
+    # One %r per number: the text json.dumps would give these rounded lists, much faster.
+    rows = "[" + ",".join(["[" + ",".join(["%r"] * 5) + "]"] * 33) + "]"
+    line = '{"t":%r,"world":' + rows + ',"image":' + rows + "}\n"
+    W, I = np.round(world, 6).reshape(n, -1).tolist(), np.round(image, 6).reshape(n, -1).tolist()
+    with tempfile.TemporaryDirectory() as tmp:
+        src, out = Path(tmp) / "bench.landmarks.jsonl", Path(tmp) / "bench.pose.jsonl"
+        with open(src, "w", encoding="utf-8") as fh:
+            fh.write(json.dumps(LandmarkHeader(fps=30.0, source="synthetic").to_json(), separators=(",", ":")) + "\n")
+            fh.writelines(line % (round(float(t[i]), 6), *W[i], *I[i]) for i in range(n))
+        parser = argparse.ArgumentParser()
+        add_convert_arguments(parser)
+        runs = []
+        for _ in range(rounds + 1):
+            args = parser.parse_args([str(src), "-o", str(out)] + (["--avatar", avatar] if avatar else []))
+            t0 = time.perf_counter()
+            with contextlib.redirect_stderr(io.StringIO()):      # its "wrote ..." line
+                convert_main(args)
+            runs.append(time.perf_counter() - t0)
+    return n / float(np.median(runs[1:]))
+
+
 def main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog="posebridge bench solver", description=__doc__.split("\n\n")[0])
     p.add_argument("--avatar", help="a .vrm whose skeleton to solve (default: the built-in one)")
@@ -112,4 +155,6 @@ def main(argv: list[str]) -> int:
         if cfg.smoothing != "offline":
             line += f" (target ≥ 100,000: {verdict(fps >= 100_000)})"
         print(line)
+    print(f"convert landmarks→pose file: {(conv := bench_convert(a.frames, a.avatar)):,.0f} frames/s over {a.frames} "
+          f"frames (target ≥ 8,000: {verdict(conv >= 8000)})")
     return 0
