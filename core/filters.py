@@ -9,6 +9,10 @@ import math
 import numpy as np
 from numba import njit
 
+from core import jit_cache
+
+jit_cache.install()     # before any @njit(cache=True): the cache is keyed on all of core's compiled sources
+
 # ---------------------------------------------------------------------------------------------
 # Constant-velocity Kalman filter and its smoothers (numba-compiled), one scalar coordinate at a
 # time. Each landmark coordinate (metres, in whatever frame the caller's landmarks are in) is
@@ -20,10 +24,10 @@ from numba import njit
 # * z = NaN: not measured this frame (predict only).
 # * dt <= 0 (duplicate or out-of-order timestamp): no prediction; a measurement is still fused.
 # * A coordinate starts (p = z, v = 0, P = diag(r, START_VELOCITY_VAR)) at its first measurement
-#   and starts so again at a measurement more than MAX_GAP_S after its last one. A coordinate
-#   unmeasured for more than MAX_GAP_S is lost: its output (and its whole filter state) is NaN
-#   until it is measured again; so is it before its first measurement. Within MAX_GAP_S the output
-#   is the constant-velocity prediction.
+#   and starts so again at a measurement more than MAX_GAP_S after its last one, or more than
+#   MAX_JUMP_M from its prediction. A coordinate unmeasured for more than MAX_GAP_S is lost: its
+#   output (and its whole filter state) is NaN until it is measured again; so is it before its
+#   first measurement. Within MAX_GAP_S the output is the constant-velocity prediction.
 # * r must be finite and > 0 (see measurement_variance); q >= 0.
 # * Arrays are float64 and C-contiguous (another dtype or layout compiles another specialisation).
 # The functions are plain numeric loops, so with NUMBA_DISABLE_JIT=1 they give the same numbers.
@@ -32,6 +36,11 @@ MAX_GAP_S = 0.25
 """Seconds a coordinate may go unmeasured before it is lost (output NaN) and restarts at its next
 measurement. Bounds constant-velocity extrapolation: at 1.5 m/s a lost hand drifts at most 0.375 m;
 at 30 fps it bridges up to 7 missing frames."""
+
+MAX_JUMP_M = 0.3
+"""A measurement this far (metres) from its prediction is a jump (a tracking glitch, another person,
+a cut in the footage), not motion (at 30 fps, 9 m/s beyond the predicted velocity): the coordinate
+restarts at it instead of smoothing across it."""
 
 START_VELOCITY_VAR = 4.0
 """Velocity variance (m²/s²) at a (re)start: (2 m/s)², about the speed of a fast hand, so the first
@@ -118,7 +127,7 @@ def _step(state, i, z, r, q, dt):
         else:
             np_, nv, nxx, nxv, nvv = ap, av, axx, axv, avv
             link = have
-    elif not have or gap > MAX_GAP_S:    # (re)start from the measurement
+    elif not have or gap > MAX_GAP_S or abs(z - ap) > MAX_JUMP_M:    # (re)start from the measurement
         np_, nv, nxx, nxv, nvv = z, 0.0, r, 0.0, START_VELOCITY_VAR
         gap = 0.0
     else:                                # update with H = [1, 0]

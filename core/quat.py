@@ -10,6 +10,10 @@ import math
 import numpy as np
 from numba import njit
 
+from core import jit_cache
+
+jit_cache.install()     # before any @njit(cache=True): the cache is keyed on all of core's compiled sources
+
 IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
 _EPS = 1e-12
 

@@ -41,7 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from core import filters
+from core import filters, jit_cache
 from core import landmarks as L
 from core.bones import SOLVED
 from core.landmarks import MIRROR, LandmarkFrame
@@ -49,6 +49,8 @@ from core.pose import Pose
 from core.quat import (conj_mul_parts, from_matrix_parts, mul_parts, power_parts, rotate_parts,
                        twist_parts)
 from core.skeleton import Skeleton
+
+jit_cache.install()     # before any @njit(cache=True): the cache is keyed on all of core's compiled sources
 
 #: The smoothing modes (``SolverConfig.smoothing``): a causal filter for live use, a forward–backward
 #: smoother over a whole clip, or none.
@@ -86,6 +88,10 @@ class SolverConfig:
     # A nearly straight arm whose bend points against its last roll is hyperextended up to this
     # (real elbows bend backward by up to about 15°), not turned over.
     elbow_hyperextension_deg: float = 15.0
+    # A limb's roll, carried while it was straight, turns at most this fast to meet its hinge
+    # plane as it bends (a fast human upper-arm roll; at 30 fps 15° a frame).
+    roll_catch_up_deg_per_s: float = 450.0
+    roll_lag_error_deg: float = 1.5     # …as long as the lower bone stays this close to its landmarks
     neck_share: float = 0.4
     foot_roll_weight: float = 0.25  # per frame, how fast a straight leg's roll follows its foot
 
@@ -161,6 +167,8 @@ F_ABOVE = _f.add(3)                     # hips bone above the hip joints' midpoi
 F_EXP = _f.add(3)                       # shares: each spine bone, neck, head
 F_FOOT_ROLL_W = _f.add(1)
 F_HYPER = _f.add(1)                     # sine of the most an elbow bends backward
+F_ROLL_RATE = _f.add(1)                 # how fast a roll catches up with its hinge plane (rad/s)
+F_LAG_ERR = _f.add(1)                   # sin(½ · the most a lagging roll may swing the lower bone)
 F_VIS_THR = _f.add(1)
 F_HOLD = _f.add(1)
 F_EASE = _f.add(1)                      # hold + ease: the end of the ease
@@ -190,6 +198,10 @@ S_HIPS_Y = _s.add(1)                    # last grounded hips height…
 S_T_HIPS = _s.add(1)                    # …and its time
 S_PREV_U = _s.add(4 * 3)                # last upper-bone directions
 S_ROLL = _s.add(4 * 3)                  # roll references (world, ⊥ the bone)
+S_LIMB_W = _s.add(4)                    # the hinge plane's weight in each limb's roll, last frame
+S_CATCHING = _s.add(4)                  # 1.0 while a limb's roll catches up with its hinge plane
+S_LIMB_S = _s.add(4)                    # sine of each limb's flexion, last frame
+S_T_PREV = _s.add(1)                    # the time of the last frame solved
 S_LAST_GOOD = _s.add(B_MAX * 4)         # last well-seen local rotations…
 S_T_GOOD = _s.add(B_MAX)                # …and their times
 S_PREV_OUT = _s.add(B_MAX * 4)          # last output
@@ -204,6 +216,10 @@ S_SIZE = _s.size
 #: Cosine below which a bone counts as reversed between two frames (over ~179.2°): the minimal
 #: rotation that carries the roll is then ill-defined.
 _REVERSED = -0.9999
+#: Cosine of the most a bone turns between two frames of smooth motion (20°: 600°/s at 30 fps).
+_SMOOTH = 0.9396926207859084
+#: The most the sine of a limb's flexion changes between two frames of smooth motion (20° from straight).
+_SMOOTH_BEND = 0.3420201433256687
 
 
 # ---------------------------------------------------------------------------------------------
@@ -395,9 +411,36 @@ def _vectors(rf, ri, X, V):
 
 
 @njit(cache=True)
-def _limb(rf, ri, st, k, V, seen, qw, local, legs):
+def _catch_up(rf, st, k, r_prev, r, u, s, dt):
+    """The roll ``r`` (⊥ unit ``u``), turned from the last frame's ``r_prev`` by at most the catch-up
+    rate. While a limb is straight its roll is carried, not seen; as it bends, the hinge plane
+    shows the roll, which may have moved meanwhile: the roll then catches up at a human rate
+    (``F_ROLL_RATE``) instead of snapping in a frame — but never lags so far that the lower bone
+    (bent by ``asin s``) points more than ``F_LAG_ERR`` away from where it is seen. A bent limb's
+    roll follows its plane at once."""
+    st[S_CATCHING + k] = 0.0
+    if _dot(r, r) < 1e-12 or _dot(r_prev, r_prev) < 1e-12:
+        return r
+    a, _ = _unit_len(r_prev)
+    b, nb = _unit_len(r)
+    ang = math.atan2(_dot(_cross(a, b), u), _dot(a, b))
+    # A roll off by α swings a lower bone bent by φ off by 2·asin(sin φ · sin(α/2)).
+    most = 2.0 * math.asin(min(1.0, rf[F_LAG_ERR] / max(s, 1e-12)))
+    lag = min(abs(ang) - rf[F_ROLL_RATE] * max(dt, 0.0), most)
+    if lag <= 0.0:
+        return r
+    st[S_CATCHING + k] = 1.0
+    turn = math.copysign(abs(ang) - lag, ang)
+    c, s_ = math.cos(turn) * nb, math.sin(turn) * nb
+    au = _cross(u, a)
+    return (c * a[0] + s_ * au[0], c * a[1] + s_ * au[1], c * a[2] + s_ * au[2])
+
+
+@njit(cache=True)
+def _limb(rf, ri, st, k, V, seen, qw, local, legs, dt):
     """Limb ``k``: its three local rotations into ``local``, its roll state carried in ``st``;
-    for a leg seen whole, its hip→ankle length into ``legs[k − 2]``."""
+    for a leg seen whole, its hip→ankle length into ``legs[k − 2]``. ``dt``: seconds since the
+    last frame solved."""
     have_prev = st[S_HAVE_PREV] > 0.0
     parent = qw[Q_TOP] if k < 2 else qw[Q_HIPS]
     ia, ib, ic = ri[I_LIMB_VIS + 3 * k], ri[I_LIMB_VIS + 3 * k + 1], ri[I_LIMB_VIS + 3 * k + 2]
@@ -448,6 +491,14 @@ def _limb(rf, ri, st, k, V, seen, qw, local, legs):
     else:
         r0 = _v3(st, S_ROLL + 3 * k) if have_prev else _rest_roll(rf, k, parent, u)
         r = _perp(_axpy(carry, _transport(pu, u, r0), b), u)
+    # (Only for a limb moving smoothly: one whose upper bone turned or whose elbow bent a long way
+    # since the last frame has no roll to keep, as in a cut or a sequence of unrelated poses.)
+    # (Arms only: a knee's roll is held by the hips and the foot.)
+    if k < 2 and have_prev and (w < 1.0 or st[S_LIMB_W + k] < 1.0 or st[S_CATCHING + k] > 0.0) \
+            and _dot(pu, u) > _SMOOTH and abs(s - st[S_LIMB_S + k]) < _SMOOTH_BEND:
+        r = _catch_up(rf, st, k, _perp(_transport(pu, u, _v3(st, S_ROLL + 3 * k)), u), r, u, s, dt)
+    st[S_LIMB_W + k] = w
+    st[S_LIMB_S + k] = s
     _put3(st, S_PREV_U + 3 * k, u)
     _put3(st, S_ROLL + 3 * k, r)
     if _dot(r, r) < 1e-12:
@@ -498,8 +549,10 @@ def _solve_frame(rf, ri, st, t, X, seen, out):
         _put4(local, 4 * ri[I_NECK], power_parts(head, rf[F_EXP + 1]))
     _put4(local, 4 * ri[I_HEAD], power_parts(head, rf[F_EXP + 2]))
     legs = np.zeros(2)
+    dt = t - st[S_T_PREV]
+    st[S_T_PREV] = t
     for k in range(4):
-        _limb(rf, ri, st, k, V, seen, qw, local, legs)
+        _limb(rf, ri, st, k, V, seen, qw, local, legs, dt)
     st[S_HAVE_PREV] = 1.0
 
     # Low visibility: hold the last good local rotation, then ease to rest.
@@ -752,6 +805,8 @@ def _build_rig(skel: Skeleton, cfg: SolverConfig) -> _Rig:
     rf[F_EXP:F_EXP + 3] = (1.0 / max(len(torso), 1), cfg.neck_share, 1.0 - cfg.neck_share if neck >= 0 else 1.0)
     rf[F_FOOT_ROLL_W] = cfg.foot_roll_weight
     rf[F_HYPER] = math.sin(math.radians(cfg.elbow_hyperextension_deg))
+    rf[F_ROLL_RATE] = math.radians(cfg.roll_catch_up_deg_per_s)
+    rf[F_LAG_ERR] = math.sin(0.5 * math.radians(cfg.roll_lag_error_deg))
     rf[F_VIS_THR] = cfg.visibility_threshold
     rf[F_HOLD] = cfg.hold_seconds
     rf[F_EASE] = cfg.hold_seconds + cfg.ease_seconds

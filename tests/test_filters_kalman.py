@@ -345,3 +345,29 @@ def test_a_second_process_loads_the_compiled_code_from_the_cache(tmp_path):
     assert all(v > 0 for v in first["misses"].values())       # compiled and saved
     assert all(v == 0 for v in second["misses"].values())     # ... and loaded, not compiled
     assert all(v > 0 for v in second["hits"].values())
+
+
+def test_a_jump_restarts_instead_of_being_smoothed_across():
+    """A measurement more than MAX_JUMP_M from its prediction (a teleport: a tracking glitch, a cut,
+    a mocap clip's T-pose first frame) restarts the coordinate: the causal output takes it as is,
+    and the offline smoother treats the frames before and after it as two independent runs."""
+    from core.filters import MAX_JUMP_M, kalman_state, kalman_step, rts_smooth
+    rng = np.random.default_rng(3)
+    N = 40
+    t = np.arange(N) / 30.0
+    truth = 0.1 * np.sin(2 * np.pi * t)
+    truth[20:] += 2.0 * MAX_JUMP_M                     # a teleport between frames 19 and 20
+    Z = (truth + rng.normal(0.0, 0.005, N))[:, None]
+    R = np.full((N, 1), 0.005 ** 2)
+    q = np.array([5.0])
+    state = kalman_state(1)
+    out = []
+    for k in range(N):
+        kalman_step(state, Z[k], R[k], q, t[k] - t[k - 1] if k else 0.0)
+        out.append(state[0, P_COL])
+    assert out[20] == Z[20, 0]                         # restarted at the measurement
+    whole, before, after = np.empty((N, 1)), np.empty((20, 1)), np.empty((N - 20, 1))
+    rts_smooth(t, Z, R, q, whole)
+    rts_smooth(t[:20], Z[:20], R[:20], q, before)
+    rts_smooth(t[20:], Z[20:], R[20:], q, after)
+    assert np.array_equal(whole[:20], before) and np.array_equal(whole[20:], after)

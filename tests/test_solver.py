@@ -365,3 +365,37 @@ def test_an_elbow_bent_slightly_backward_does_not_turn_the_arm_over():
     bent = np.degrees(quat.angle(sol[:, lo]))
     assert np.abs(bent[flex > 3] - flex[flex > 3]).max() < 0.5
     assert bent[flex < -3].max() < 0.5
+
+
+def test_a_roll_that_turned_while_the_arm_was_straight_is_caught_up_not_snapped():
+    """While an arm is straight its roll is not seen; here it turns by 45° meanwhile, then the
+    elbow bends at 120°/s. The hinge plane then shows the new roll: the solver turns to it over a
+    few frames (no local rotation jumps by 30° in a frame; it did by 33° before), keeps the forearm
+    within 1.5° more of its landmarks than without, and has the roll exactly once the elbow is bent."""
+    skel = default_skeleton()
+    n = 75
+    t = np.arange(n) / 30.0
+    roll = np.radians(np.clip((t - 0.3) / 0.7, 0.0, 1.0) * 45.0)          # turns 0.3–1.0 s, straight
+    flex = np.radians(np.clip(t - 1.2, 0.0, None) * 120.0)                 # then bends, 120°/s
+    truth = quat.identity((n, len(skel.names)))
+    truth[:, skel.index["leftUpperArm"]] = quat.from_axis_angle(np.array([1.0, 0, 0]), roll)
+    truth[:, skel.index["leftLowerArm"]] = quat.from_axis_angle(np.array([0, -1.0, 0]), flex)
+    rows = with_visibility(pose_landmarks(skel, truth))
+    sol, _, _ = Solver(skel, NOISE_FREE).solve_rows(t, rows)
+    snap, _, _ = Solver(skel, SolverConfig(smoothing="off", roll_catch_up_deg_per_s=1e9)).solve_rows(t, rows)
+    arm = [skel.index["leftUpperArm"], skel.index["leftLowerArm"]]
+    assert _jumps(sol[:, arm]).max() < 30.0 < _jumps(snap[:, arm]).max()
+    rt, _ = forward_kinematics(skel, truth, np.zeros((n, 3)))
+    i, lo = skel.index["leftUpperArm"], skel.index["leftLowerArm"]
+    d = rest_directions(skel)["leftLowerArm"]
+
+    def forearm_error(solved):
+        rs, _ = forward_kinematics(skel, solved, np.zeros((n, 3)))
+        return np.degrees(np.arccos(np.clip((quat.rotate(rt[:, lo], d) * quat.rotate(rs[:, lo], d)).sum(-1), -1, 1))), rs
+
+    fore, rs = forearm_error(sol)
+    late = t > 1.8                                                           # bent by 72° and more
+    assert np.degrees(quat.angle_between(rt[late, i], rs[late, i])).max() < 0.1
+    # (While the plane takes over, the blend itself costs the forearm a little; the catch-up at
+    # most its 1.5° more.)
+    assert np.all(fore <= forearm_error(snap)[0] + 1.5 + 1e-6)

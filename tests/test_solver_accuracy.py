@@ -102,14 +102,7 @@ def test_foot_up_axis_and_palm_normal(scored, avatar, motion):
         assert s[f"{k}.med"] <= 3.0, (k, s[f"{k}.med"])
 
 
-_FLIPS = pytest.mark.xfail(strict=False, reason=(
-    "synth/0.4s (12 s, seed 2): rightUpperArm and rightLowerArm jump 31–36° at frames 38 and 267 (truth "
-    "5–7°) on every skeleton, where the straight right arm (flexion 1–4°) starts to bend: the roll taken "
-    "over from the hinge plane snaps"))
-
-
-@pytest.mark.parametrize("avatar,motion", [pytest.param(a, m, marks=[_FLIPS] if m == "synth/0.4s" else [])
-                                           for a, m in CASES])
+@pytest.mark.parametrize("avatar,motion", CASES)
 def test_no_flips(scored, avatar, motion):
     """No local rotation jumps by > 30° in a frame while the truth moves < 10°."""
     m, _ = scored(avatar, motion)
