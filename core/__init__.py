@@ -1,4 +1,5 @@
-"""Pure math for posebridge: numpy only, no I/O.
+"""Pure math for posebridge: numpy, and numba for the solver's per-frame step; no I/O (but numba's
+on-disk cache of compiled code, see core/jit_cache.py).
 
 Frames of reference (see ../shared/docs/CONTRACT.md and core/frames.py):
 MediaPipe world (y down, metres), VRM1 normalized (canonical: +Y up, faces +Z, +X = avatar's left),

@@ -324,3 +324,10 @@ def measurement_variance(sigma: np.ndarray, vis: np.ndarray, out: np.ndarray) ->
         ri = (sigma[i] / w) * (sigma[i] / w)
         for j in range(d):
             out[i * d + j] = ri
+
+
+@njit(cache=True)
+def measurement_variances(sigma: np.ndarray, vis: np.ndarray, out: np.ndarray) -> None:
+    """:func:`measurement_variance` for a whole sequence: ``vis (N, m)`` into ``out (N, m·d)``."""
+    for k in range(vis.shape[0]):
+        measurement_variance(sigma, vis[k], out[k])

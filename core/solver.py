@@ -964,9 +964,7 @@ class Solver:
         Z = np.where(ok[:, None, None], xyz, np.nan).reshape(n, 3 * L.COUNT)
         R = np.empty((n, 3 * L.COUNT))
         rf = self._rig.rf
-        sigma = rf[F_SIGMA:F_SIGMA + L.COUNT]
-        for i in range(n):
-            filters.measurement_variance(sigma, np.ascontiguousarray(rows[i, :, 3]), R[i])
+        filters.measurement_variances(rf[F_SIGMA:F_SIGMA + L.COUNT], np.ascontiguousarray(rows[:, :, 3]), R)
         smoothed = np.empty_like(Z)
         filters.rts_smooth(t, Z, R, rf[F_Q:F_Q + 3 * L.COUNT], smoothed)
         out = rows.copy()
