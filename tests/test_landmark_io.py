@@ -17,7 +17,7 @@ from core.landmarks import LandmarkFrame
 from core.pose import Pose
 from core.skeleton import default_skeleton
 from core.synth import pose_landmarks, random_poses, with_visibility
-from protocols.landmarks_file import (LandmarkArrays, LandmarkHeader, LandmarkJournal, ReadReport, _number,
+from protocols.landmarks_file import (LandmarkArrays, LandmarkHeader, LandmarkJournal, ReadReport,
                                       read_landmark_arrays, read_landmark_file, read_landmark_file_by_lines)
 from protocols.pose_file import PoseHeader, PoseJournal, read_pose_file, write_pose_file
 
@@ -167,28 +167,73 @@ def test_arrays_hold_the_frames_and_can_leave_images_out(tmp_path):
         assert np.array_equal(getattr(again, name), getattr(full, name))
 
 
-def test_number_scanner_reads_numbers_exactly_as_json():
+def test_bulk_reader_reads_numbers_exactly_as_json(tmp_path):
+    """Numbers of every form in world rows and in t: each value to the bit what Python's ``json``
+    reads, and the lines ``json`` refuses skipped as the per-line reader skips them."""
     rng = np.random.default_rng(3)
     words = ["0", "-0", "0.0", "-0.0", "0e5", "-0E-5", "1E22", "1e23", "1e-22", "123456789012345",
              "1234567890123456", "0.000000000000000000001", "123456789012345e-22", "1.5e-7", "-2E+1",
-             "9007199254740993", "01", "1.", ".5", "+1", "-", "1e", "1e+", "1.0e-400", "2.5e308"]
+             "9007199254740993", "18446744073709551616", "-123456789012345678901234567890", "1.0e-400",
+             "2.5e-324", "2.2250738585072011e-308", "4.9406564584124654e-324", "1.7976931348623157e308",
+             "0.1000000000000000055511151231257827", "9.999999999999999e22", "7.0e-10", "1E+2"]
     words += [repr(round(float(v), int(d))) for v, d in zip(rng.uniform(-3, 3, 3000), rng.integers(0, 9, 3000))]
     words += [repr(float(np.float32(v))) for v in rng.uniform(-1, 1, 1000)]
+    words += [repr(float(v)) for v in rng.normal(0, 10.0 ** rng.integers(-30, 30, 1000))]
     words += [f"{m}e{e}" for m, e in zip(rng.integers(1, 10**15, 2000), rng.integers(-25, 25, 2000))]
-    fast = 0
-    for w in words:
-        b = np.frombuffer(w.encode(), dtype=np.uint8)
-        v, end = _number(b, 0, len(b))
-        try:
-            ref = float(json.loads(w))
-        except json.JSONDecodeError:
-            ref = None
-        if end < 0:
-            continue                  # handed to the per-line parser
-        fast += 1
-        assert ref is not None and end == len(b), w      # never accepts what json refuses
-        assert np.float64(v).view(np.int64) == np.float64(ref).view(np.int64), w
-    assert fast > 4000
+    words += [f"{m}{rng.integers(10**8, 10**9)}e{e}" for m, e in zip(rng.integers(10**9, 10**10, 1000),
+                                                                    rng.integers(-345, 288, 1000))]
+    bad = ["01", "1.", ".5", "+1", "-", "1e", "1e+", "2.5e308", "-1e400", "NaN", "Infinity", "-Infinity", "0x10"]
+    rows = [words[i:i + 5] for i in range(0, len(words) - 4, 5)]
+    lines = ['{"t":%d,"world":[%s]}' % (k, ",".join("[" + ",".join(r) + "]" for r in rows[j:j + 33]))
+             for k, j in enumerate(range(0, len(rows) - 32, 33))]
+    lines += ['{"t":1e9,"world":[%s]}' % ",".join(["[%s,0.5,0.5]" % w] * 33) for w in bad]
+    # And each number as a frame's t (in order, so that none goes backwards).
+    lines_t = ['{"t":%s,"world":null}' % w for w in sorted(words, key=lambda w: float(w))]
+    head = json.dumps(LandmarkHeader().to_json()) + "\n"
+    (tmp_path / "n.landmarks.jsonl").write_text(head + "\n".join(lines) + "\n")
+    (tmp_path / "t.landmarks.jsonl").write_text(head + "\n".join(lines_t) + "\n")
+    got, fast, want, slow = read_both(tmp_path / "n.landmarks.jsonl")
+    assert_same_frames(got, want)
+    assert fast == slow and [n for n, _ in fast.skipped] == list(range(len(lines) - len(bad) + 2, len(lines) + 2))
+    n_rows = (len(rows) // 33) * 33
+    ref = np.array([[float(json.loads(w)) for w in r] for r in rows[:n_rows]]).reshape(-1, 33, 5)
+    assert len(got) == len(ref)
+    assert np.array_equal(np.array([f.world for f in got]).view(np.int64), ref.view(np.int64))
+    got, fast, want, slow = read_both(tmp_path / "t.landmarks.jsonl")
+    assert_same_frames(got, want)
+    assert fast == slow == ReadReport()
+    ref_t = np.array(sorted(float(json.loads(w)) for w in words))
+    assert np.array_equal(np.array([f.t for f in got]).view(np.int64), ref_t.view(np.int64))
+
+
+def test_bulk_reader_matches_the_line_reader_on_mangled_lines(tmp_path):
+    """Good lines with bytes deleted, doubled or replaced by JSON's own characters: each read, or
+    skipped for its reason, as the per-line reader does."""
+    frames = synthetic_frames(8, seed=5)
+    path = tmp_path / "m.landmarks.jsonl"
+    lines = write_journal(path, frames)
+    rng = np.random.default_rng(5)
+    alphabet = list('{}[],:"-.0123456789eE+ \tNaIfnyulstr\\')
+    out = [lines[0]]
+    for k in range(1500):
+        # Line k has t = k and keeps it (edits come after it), so no line goes backwards.
+        good = lines[1 + k % 8] if k % 3 else '{"t":0,"world":null,"x":[1,-0.5e3,"a"]}'
+        s = list('{"t":%d' % k + good[good.index(","):])
+        for _ in range(int(rng.integers(1, 4))):
+            i = int(rng.integers(len('{"t":%d' % k) + 1, len(s)))
+            op = int(rng.integers(0, 3))
+            if op == 0:
+                del s[i]
+            elif op == 1:
+                s.insert(i, s[i])
+            else:
+                s[i] = alphabet[int(rng.integers(0, len(alphabet)))]
+        out.append("".join(s))
+    path.write_text("\n".join(out) + "\n")
+    got, fast, want, slow = read_both(path)
+    assert_same_frames(got, want)
+    assert fast == slow
+    assert 100 < len(got) < 1400 and len(fast.skipped) > 100      # both kinds are there
 
 
 def random_solved(n: int, bones: tuple[str, ...], seed: int = 0):
@@ -214,6 +259,29 @@ def test_bulk_pose_writer_gives_the_journal_bytes(tmp_path):
     write_pose_file(tmp_path / "bulk.pose.jsonl", header, t, tracked, bones, q, hips)
     with PoseJournal(tmp_path / "journal.pose.jsonl", header) as j:
         for i in range(len(t)):
+            j.write(Pose(float(t[i]), bool(tracked[i]), bones, q[i], hips[i]))
+    assert (tmp_path / "bulk.pose.jsonl").read_bytes() == (tmp_path / "journal.pose.jsonl").read_bytes()
+
+
+def test_bulk_pose_writer_gives_the_journal_bytes_at_every_magnitude(tmp_path):
+    """Numbers from 1e-6 to 1e18 with every count of digits (and t from 0): still the journal's bytes."""
+    bones = tuple(default_skeleton().names)
+    rng = np.random.default_rng(6)
+    n = 3000
+    # Each frame's numbers within 3 decades of its own magnitude, 1e-6 to 1e18.
+    mag = lambda *shape: (rng.choice([-1.0, 1.0], shape)                                   # noqa: E731
+                          * 10.0 ** (rng.uniform(-6, 15, shape[0]).reshape(-1, *[1] * (len(shape) - 1))
+                                     + rng.uniform(0, 3, shape)))
+    q, hips = mag(n, len(bones), 4), mag(n, 3)
+    d = 10.0 ** rng.integers(0, 12, (n // 2, 1, 1))
+    q[::2] = np.rint(q[::2] * d) / d                                        # short decimals, some integers
+    q[1::4] = 10.0 ** rng.uniform(-4.1, -3.95, (n // 4, len(bones), 4))     # around 1e-4 and 1e16, where
+    hips[2::5] = 10.0 ** rng.uniform(15.9, 16.05, (n // 5, 3))              # repr and orjson lay out apart
+    t = np.sort(rng.uniform(0, 1e-3, n)) * 10.0 ** rng.integers(0, 8, n)
+    tracked = rng.random(n) > 0.5
+    write_pose_file(tmp_path / "bulk.pose.jsonl", PoseHeader(), t, tracked, bones, q, hips)
+    with PoseJournal(tmp_path / "journal.pose.jsonl", PoseHeader()) as j:
+        for i in range(n):
             j.write(Pose(float(t[i]), bool(tracked[i]), bones, q[i], hips[i]))
     assert (tmp_path / "bulk.pose.jsonl").read_bytes() == (tmp_path / "journal.pose.jsonl").read_bytes()
 
