@@ -1,7 +1,7 @@
 """``*.pose.jsonl`` (CONTRACT.md): header + one solved frame per line, VRM1 normalized space.
 
 The same frame object, plus ``"type": "pose"``, is the WebSocket pose message. A whole solved
-sequence is written in bulk by ``write_pose_file`` (compiled formatting, the same bytes).
+sequence is written in bulk by ``write_pose_file`` (orjson, the same bytes).
 """
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from numba import njit
+import orjson
 
 from core.bones import BY_NAME, POSE_MINIMUM
 from core.pose import Pose
@@ -37,150 +37,36 @@ class PoseHeader:
         return d
 
 
-def pose_to_json(pose: Pose) -> dict:
-    """The contract's frame object. Rotations rounded to 7 decimals (≈ 1e-5 degrees)."""
-    rows = np.round(pose.rotations, 7).tolist()
-    rots = dict(zip(pose.bones, rows))
+def _frame_json(t: float, tracked: bool, bones: tuple[str, ...], rotations: list, hips: list) -> dict:
+    """The contract's frame object from numbers already rounded (``rotations``: one ``[x, y, z, w]``
+    list per bone of ``bones``)."""
+    rots = dict(zip(bones, rotations))
     # The contract's 17 bones are always there: an avatar without a chest or neck gets identity
     # for them (its spine / head already carry the whole rotation).
     for name in POSE_MINIMUM:
         rots.setdefault(name, [0.0, 0.0, 0.0, 1.0])
-    return {"t": round(float(pose.t), 6), "tracked": bool(pose.tracked),
-            "hips_position": np.round(pose.hips_position, 6).tolist(), "rotations": rots}
+    return {"t": t, "tracked": tracked, "hips_position": hips, "rotations": rots}
 
 
-# ---------------------------------------------------------------------------------------------
-# Bulk writing. Each number of a frame line is ``np.round(x, d)`` (d = 7 for rotations, 6 for the
-# hips), which numpy computes as rint(x·10^d) / 10^d: the double nearest k·10^-d for the integer
-# k = rint(x·10^d). Python's ``json`` writes a float as the shortest decimal that reads back as it;
-# no decimal with fewer digits lies within half an ulp of that double (decimals d places apart
-# differ by 10^-d, far more than an ulp), so the text is k's digits with the point moved d places,
-# laid out as ``repr`` lays them out. The compiled writer prints k that way.
-
-_T, _TRACKED, _HIPS, _ROT, _END = 0, 1, 2, 3, 4
-_CHUNK = 4096                  # frames formatted per write
-_MAX_NUMBER = 26               # bytes: sign, 16 digits, point, exponent
-_TRUE, _FALSE = np.frombuffer(b"true", dtype=np.uint8), np.frombuffer(b"false", dtype=np.uint8)
+def pose_to_json(pose: Pose) -> dict:
+    """The contract's frame object. Rotations rounded to 7 decimals (≈ 1e-5 degrees), the hips
+    position to 6 (µm), t to 6 (µs)."""
+    return _frame_json(round(float(pose.t), 6), bool(pose.tracked), pose.bones,
+                       np.round(pose.rotations, 7).tolist(), np.round(pose.hips_position, 6).tolist())
 
 
-@njit(cache=True)
-def _put_scaled(out, p, k, d):
-    """``repr(k / 10**d)`` at ``out[p:]`` for an integer-valued ``k`` (|k| < 2**53); its end."""
-    if k < 0.0 or (k == 0.0 and math.copysign(1.0, k) < 0.0):
-        out[p] = 45                              # '-' (also of -0.0)
-        p += 1
-    m = np.int64(abs(k))
-    if m == 0:
-        out[p], out[p + 1], out[p + 2] = 48, 46, 48      # "0.0"
-        return p + 3
-    nd = 0
-    x = m
-    while x > 0:
-        nd += 1
-        x //= 10
-    while m % 10 == 0:
-        m //= 10
-    ns = 0                                       # significant digits
-    x = m
-    while x > 0:
-        ns += 1
-        x //= 10
-    decpt = nd - d                               # value = 0.DIGITS × 10^decpt
-    if -4 < decpt <= 16:                         # repr's fixed notation
-        if decpt <= 0:
-            out[p], out[p + 1] = 48, 46          # "0."
-            p += 2
-            for _ in range(-decpt):
-                out[p] = 48
-                p += 1
-            point = -1
-        else:
-            point = decpt
-        width = ns + (point >= 0 and point < ns)
-        q = p + width
-        x = m
-        for j in range(ns - 1, -1, -1):
-            if point >= 0 and point < ns and j == point - 1:
-                q -= 1
-                out[q] = 46                      # '.'
-            q -= 1
-            out[q] = 48 + x % 10
-            x //= 10
-        p += width
-        if point >= ns:                          # an integer: trailing zeros, then ".0"
-            for _ in range(point - ns):
-                out[p] = 48
-                p += 1
-            out[p], out[p + 1] = 46, 48
-            p += 2
-        return p
-    # Exponent notation: D[.DDD]e±XX
-    q = p + ns + (ns > 1)
-    x = m
-    for j in range(ns - 1, -1, -1):
-        if j == 0 and ns > 1:
-            q -= 1
-            out[q] = 46
-        q -= 1
-        out[q] = 48 + x % 10
-        x //= 10
-    p += ns + (ns > 1)
-    ex = decpt - 1
-    out[p] = 101                                 # 'e'
-    out[p + 1] = 45 if ex < 0 else 43
-    p += 2
-    ex = abs(ex)
-    ne = 2 if ex < 100 else 3
-    for j in range(ne - 1, -1, -1):
-        out[p + j] = 48 + ex % 10
-        ex //= 10
-    return p + ne
+# Bulk writing: each frame's object, rounded as ``pose_to_json`` rounds it, serialized by orjson,
+# whose text for a float is the shortest that reads back as it, as Python's ``repr`` (which
+# ``json.dumps`` writes) is. The two lay numbers out alike for 0 and 1e-4 ≤ |x| < 1e16; below that
+# repr writes ``1.5e-05`` where orjson writes ``0.000015`` (and ``1e-07`` for ``1e-7``), and orjson
+# writes NaN and infinities as null. A frame holding such a number is written by ``json_line``.
+_CHUNK = 4096                  # frames rounded per step
 
 
-@njit(cache=True)
-def _format_lines(lit, lit_at, kind, index, t_text, t_at, tracked, KH, KQ, ok, out, line_end):
-    """Frame lines into ``out`` from the template (``kind[j]`` follows the literal
-    ``lit[lit_at[j]:lit_at[j+1]]``); a frame that is not ``ok`` gets no bytes here."""
-    p = 0
-    for i in range(len(tracked)):
-        if ok[i]:
-            for j in range(len(kind)):
-                for c in range(lit_at[j], lit_at[j + 1]):
-                    out[p] = lit[c]
-                    p += 1
-                k = kind[j]
-                if k == _T:
-                    for c in range(t_at[i], t_at[i + 1]):
-                        out[p] = t_text[c]
-                        p += 1
-                elif k == _TRACKED:
-                    word = _TRUE if tracked[i] else _FALSE
-                    for c in range(len(word)):
-                        out[p] = word[c]
-                        p += 1
-                elif k == _HIPS:
-                    p = _put_scaled(out, p, KH[i, index[j]], 6)
-                elif k == _ROT:
-                    p = _put_scaled(out, p, KQ[i, index[j]], 7)
-        line_end[i] = p
-
-
-def _template(bones: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """``pose_to_json``'s line as literals between slots: t, tracked, 3 hips numbers, then the
-    rotations in bone order (the contract bones a skeleton lacks: identity, after the others)."""
-    pieces: list[tuple[str, int, int]] = [('{"t":', _T, 0), (',"tracked":', _TRACKED, 0),
-                                          (',"hips_position":[', _HIPS, 0), (",", _HIPS, 1), (",", _HIPS, 2)]
-    for b, name in enumerate(bones):
-        lead = '],"rotations":{' if b == 0 else "],"
-        pieces.append((f"{lead}{json.dumps(name)}:[", _ROT, 4 * b))
-        pieces += [(",", _ROT, 4 * b + c) for c in (1, 2, 3)]
-    rest = "".join(f",{json.dumps(n)}:[0.0,0.0,0.0,1.0]" for n in POSE_MINIMUM if n not in bones)
-    pieces.append(("]" + rest + "}}\n", _END, 0))
-    texts = [s.encode("ascii") for s, _, _ in pieces]
-    lit = np.frombuffer(b"".join(texts), dtype=np.uint8)
-    lit_at = np.concatenate(([0], np.cumsum([len(s) for s in texts]))).astype(np.int64)
-    return (lit, lit_at, np.array([k for _, k, _ in pieces], dtype=np.int8),
-            np.array([i for _, _, i in pieces], dtype=np.int64))
+def _orjson_writes_as_json(x: np.ndarray) -> np.ndarray:
+    """Per frame (first axis): whether all of its numbers lie where orjson and repr agree."""
+    a = np.abs(x).reshape(len(x), -1)
+    return ((a == 0.0) | ((a >= 1e-4) & (a < 1e16))).all(axis=1)     # NaN fails both
 
 
 def write_pose_file(path: str | os.PathLike, header: PoseHeader, t: np.ndarray, tracked: np.ndarray,
@@ -191,40 +77,28 @@ def write_pose_file(path: str | os.PathLike, header: PoseHeader, t: np.ndarray, 
     rotations ``[x, y, z, w]`` (VRM1 normalized); hips: ``(N, 3)`` hips positions in metres.
     Raises OSError when the file cannot be written.
     """
-    n, B = len(t), len(bones)
+    n, bones = len(t), tuple(bones)
     t, tracked = np.asarray(t, dtype=np.float64), np.asarray(tracked, dtype=bool)
-    local, hips = np.asarray(local, dtype=np.float64).reshape(n, B * 4), np.asarray(hips, dtype=np.float64)
-    lit, lit_at, kind, index = _template(tuple(bones))
-    per_line = len(lit) + 5 + (B * 4 + 3) * _MAX_NUMBER
+    local = np.asarray(local, dtype=np.float64).reshape(n, len(bones), 4)
+    hips = np.asarray(hips, dtype=np.float64)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "wb") as fh:
         fh.write(json_line(header.to_json()).encode("ascii"))
         for s in range(0, n, _CHUNK):
             e = min(s + _CHUNK, n)
-            # np.round's own steps (multiply, rint), so k is exactly the integer it rounds to.
-            KQ, KH = np.rint(local[s:e] * 1e7), np.rint(hips[s:e] * 1e6)
-            ok = (np.isfinite(t[s:e]) & (np.abs(KQ) < 2.0 ** 53).all(axis=1)
-                  & (np.abs(KH) < 2.0 ** 53).all(axis=1))                       # NaN fails too
-            ts = [repr(round(x, 6)).encode("ascii") if good else b""
-                  for x, good in zip(t[s:e].tolist(), ok.tolist())]
-            t_at = np.concatenate(([0], np.cumsum([len(x) for x in ts]))).astype(np.int64)
-            t_text = np.frombuffer(b"".join(ts) or b" ", dtype=np.uint8)
-            out = np.empty((e - s) * per_line + int(t_at[-1]), dtype=np.uint8)
-            ends = np.empty(e - s, dtype=np.int64)
-            _format_lines(lit, lit_at, kind, index, t_text, t_at, tracked[s:e], KH, KQ, ok, out, ends)
-            if ok.all():
-                fh.write(out[:ends[-1]].data)
-                continue
-            # NaN, infinite or huge values: the journal's own formatting for those frames.
-            at = 0
-            for i in np.flatnonzero(~ok).tolist():
-                fh.write(out[at:ends[i]].data)
-                at = int(ends[i])
-                j = s + i
-                pose = Pose(float(t[j]), bool(tracked[j]), tuple(bones), local[j].reshape(B, 4), hips[j])
-                fh.write(json_line(pose_to_json(pose)).encode("ascii"))
-            fh.write(out[at:ends[-1]].data)
+            # The roundings of pose_to_json, on the whole chunk (numpy's are elementwise).
+            ts = [round(x, 6) for x in t[s:e].tolist()]
+            rots, hp = np.round(local[s:e], 7), np.round(hips[s:e], 6)
+            fast = (_orjson_writes_as_json(rots) & _orjson_writes_as_json(hp)
+                    & _orjson_writes_as_json(np.array(ts)))
+            # Lists made frame by frame, so that they die young (a chunk's worth alive at once
+            # costs the garbage collector more than the formatting).
+            lines = []
+            for i, (tr, ok) in enumerate(zip(tracked[s:e].tolist(), fast.tolist())):
+                obj = _frame_json(ts[i], tr, bones, rots[i].tolist(), hp[i].tolist())
+                lines.append(orjson.dumps(obj) + b"\n" if ok else json_line(obj).encode("ascii"))
+            fh.write(b"".join(lines))
 
 
 def pose_from_json(obj) -> Pose:
