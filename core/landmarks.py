@@ -90,7 +90,7 @@ def as_rows(values, *, what: str = "landmarks") -> np.ndarray:
     """
     try:
         arr = np.asarray(values, dtype=np.float64)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):     # (an integer past a double's range)
         raise ValueError(f"{what}: expected 33 rows of numbers") from None
     if arr.ndim != 2 or arr.shape[0] != COUNT or arr.shape[1] not in (3, 4, 5):
         raise ValueError(f"{what}: expected 33 rows of 3, 4 or 5 numbers, got shape {tuple(arr.shape)}")

@@ -73,13 +73,19 @@ def _parse_frame(obj, line_no: int) -> LandmarkFrame:
     if not isinstance(obj, dict):
         raise ValueError("not a JSON object")
     t = obj.get("t")
-    if not isinstance(t, (int, float)) or isinstance(t, bool) or not math.isfinite(t):
+    if not isinstance(t, (int, float)) or isinstance(t, bool):
+        raise ValueError("missing or non-numeric 't'")
+    try:
+        t = float(t)              # (an integer past a double's range overflows here)
+    except OverflowError:
+        raise ValueError("'t' out of range") from None
+    if not math.isfinite(t):
         raise ValueError("missing or non-numeric 't'")
     world = obj.get("world", None)
     image = obj.get("image", None)
     w = None if world is None else as_rows(world, what="world")
     im = None if image is None else as_rows(image, what="image")
-    return LandmarkFrame(float(t), w, im)
+    return LandmarkFrame(t, w, im)
 
 
 def _parse_header(line: str, path) -> LandmarkHeader:

@@ -300,3 +300,19 @@ def test_bulk_pose_file_reads_back_as_the_poses(tmp_path):
         assert np.allclose(p.hips_position, hips[i], atol=6e-7, rtol=0)
         assert np.allclose([p.rotation(b) for b in bones], q[i], atol=6e-8, rtol=0)
         assert np.array_equal(p.rotation("chest"), [0, 0, 0, 1]) and np.array_equal(p.rotation("neck"), [0, 0, 0, 1])
+
+
+def test_an_integer_past_a_double_is_a_skipped_line_not_a_traceback(tmp_path):
+    """JSON allows integers of any size; one of 400 digits (as a coordinate or as ``t``) cannot be a
+    double: that line is skipped with its reason, like any other bad line."""
+    big = "1" + "0" * 400
+    rows = ",".join(["[0.1,0.2,0.3,1,1]"] * 32)
+    path = tmp_path / "big.landmarks.jsonl"
+    path.write_text('{"format":"posebridge.landmarks","version":1,"skeleton":"blazepose33","fps":30.0}\n'
+                    f'{{"t":0.0,"world":[[{big},0,0,1,1],{rows}]}}\n'
+                    f'{{"t":{big},"world":[{rows},[0,0,0,1,1]]}}\n'
+                    f'{{"t":0.1,"world":[{rows},[0,0,0,1,1]]}}\n')
+    report = ReadReport()
+    _, frames = read_landmark_file(path, report)
+    assert [f.t for f in frames] == [0.1]
+    assert report.skipped == [(2, "world: expected 33 rows of numbers"), (3, "'t' out of range")]
