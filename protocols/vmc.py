@@ -53,6 +53,16 @@ from core.skeleton import Skeleton
 MAX_DATAGRAM = 1500
 DEFAULT_PORT = 39539
 
+# VMC message addresses (protocol.vmc.info). Root/Bone: s name, f px py pz, f qx qy qz qw (Unity
+# frame, local to the parent; Root/Pos may append 6 floats, scale and offset, since VMC 2.1).
+# Blend/Val: s blend shape name, f value 0..1, applied together on the next Blend/Apply.
+ROOT_POS = "/VMC/Ext/Root/Pos"
+BONE_POS = "/VMC/Ext/Bone/Pos"
+BLEND_VAL = "/VMC/Ext/Blend/Val"
+BLEND_APPLY = "/VMC/Ext/Blend/Apply"
+OK = "/VMC/Ext/OK"
+TIME = "/VMC/Ext/T"
+
 _BUNDLE_HEAD = b"#bundle\x00" + struct.pack(">Q", 1)  # time tag 1 = "immediately"
 
 
@@ -113,9 +123,9 @@ def get_profile(profile: str | VmcProfile) -> VmcProfile:
 
 
 # Static byte prefixes: everything of a Bone/Pos message before its 7 floats.
-_BONE_PREFIX = osc_string("/VMC/Ext/Bone/Pos") + osc_string(",sfffffff")
-_ROOT_PREFIX = osc_string("/VMC/Ext/Root/Pos") + osc_string(",sfffffff") + osc_string("root")
-_T_PREFIX = osc_string("/VMC/Ext/T") + osc_string(",f")
+_BONE_PREFIX = osc_string(BONE_POS) + osc_string(",sfffffff")
+_ROOT_PREFIX = osc_string(ROOT_POS) + osc_string(",sfffffff") + osc_string("root")
+_T_PREFIX = osc_string(TIME) + osc_string(",f")
 _BONE_SIZE_FLOATS = 7 * 4
 
 
@@ -156,8 +166,8 @@ class VmcEncoder:
 
     def _ok(self, tracked: bool) -> bytes:
         if self.profile.extended_ok:
-            return osc_message("/VMC/Ext/OK", "iiii", 1, 3, 0, 1 if tracked else 0)
-        return osc_message("/VMC/Ext/OK", "i", 1)
+            return osc_message(OK, "iiii", 1, 3, 0, 1 if tracked else 0)
+        return osc_message(OK, "i", 1)
 
 
 class _Layout:
@@ -176,7 +186,7 @@ class _Layout:
                 # "+ 0.0" turns the conversion's −0.0 into 0.0 (same value, tidier dumps).
                 self.floats[i, :3] = vrm1_to_unity_position(rest_local[skeleton.index[b]]) + 0.0
         self.hips = bones.index("hips") if "hips" in bones else -1
-        ok_size = len(osc_message("/VMC/Ext/OK", "iiii", 1, 3, 0, 1))  # the longer form
+        ok_size = len(osc_message(OK, "iiii", 1, 3, 0, 1))  # the longer form
         t_size = len(_T_PREFIX) + 4
         sizes = [root_size] + [len(p) + _BONE_SIZE_FLOATS for p in self.prefixes] + [ok_size, t_size]
         self.groups = _pack(sizes, MAX_DATAGRAM - len(_BUNDLE_HEAD))
@@ -198,3 +208,148 @@ def _pack(sizes: list[int], budget: int) -> list[tuple[int, int]]:
 def encode_frame(pose: Pose, skeleton: Skeleton, t: float, profile: str | VmcProfile = "default") -> list[bytes]:
     """One-shot :meth:`VmcEncoder.encode` (build a VmcEncoder for a stream instead)."""
     return VmcEncoder(skeleton, profile).encode(pose, t)
+
+
+# --------------------------------------------------------------------------------------------------
+# Reading: what a datagram from any VMC Performer holds (posebridge vmc monitor). Sans I/O.
+# --------------------------------------------------------------------------------------------------
+
+#: Argument types each VMC message starts with; later spec versions may append more (Root/Pos's
+#: scale and offset, OK's calibration and tracking), so extra arguments are fine.
+SIGNATURES: dict[str, str] = {ROOT_POS: "sfffffff", BONE_POS: "sfffffff", BLEND_VAL: "sf",
+                              BLEND_APPLY: "", OK: "i", TIME: "f"}
+
+#: OSC type tags python-osc decodes; it skips any other with a log line and misreads what
+#: follows, so a message using one is counted as malformed instead.
+_KNOWN_TAGS = frozenset("ihfdsbrmtTFN[]")
+_BUNDLE_TAG = b"#bundle\x00"
+
+
+@dataclass(frozen=True)
+class VmcMessage:
+    """One OSC message: its address, its decoded arguments (str / float / int / bool / bytes …),
+    and ``problem``, why the arguments do not fit :data:`SIGNATURES` (None when they fit or the
+    address is not one of them)."""
+
+    address: str
+    args: tuple
+    problem: str | None = None
+
+
+@dataclass(frozen=True)
+class VmcDatagram:
+    """What one UDP datagram holds.
+
+    size: bytes. messages: every message in order, nested bundles flattened.
+    bundles: the number of elements of each bundle in it, outermost first (empty for a lone message).
+    error: why it is not a well-formed OSC packet; then ``messages`` and ``bundles`` are empty.
+    """
+
+    size: int
+    messages: tuple[VmcMessage, ...] = ()
+    bundles: tuple[int, ...] = ()
+    error: str | None = None
+
+
+def read_datagram(data: bytes) -> VmcDatagram:
+    """Parse one datagram with python-osc, never raising: a malformed packet gives ``error``.
+
+    python-osc trusts a bundle's element sizes (a negative one loops forever, one past the end is
+    silently cut short) and skips unknown type tags, so the framing and the tags are checked here
+    first; python-osc then decodes the values.
+    """
+    from pythonosc.osc_bundle import OscBundle
+    from pythonosc.osc_message import OscMessage
+
+    problem = _packet_problem(data)
+    if problem:
+        return VmcDatagram(len(data), error=problem)
+    try:
+        if data.startswith(_BUNDLE_TAG):
+            messages, bundles = [], []
+            _flatten(OscBundle(data), messages, bundles)
+        else:
+            messages, bundles = [OscMessage(data)], []
+        out = tuple(VmcMessage(m.address, tuple(m.params), _args_problem(m.address, m.params)) for m in messages)
+    except Exception as exc:  # noqa: BLE001 - any decoding failure of untrusted bytes is "malformed"
+        # python-osc's own ParseErrors, and what it lets through (UnicodeDecodeError from a non-UTF-8
+        # string, OverflowError from a time tag argument past datetime's range).
+        return VmcDatagram(len(data), error=f"undecodable: {_reason(exc)}"[:200])
+    return VmcDatagram(len(data), out, tuple(bundles))
+
+
+def _reason(exc: BaseException) -> str:
+    """The innermost cause python-osc wrapped (its ParseErrors nest the real one in ``args``)."""
+    if isinstance(exc, UnicodeDecodeError):
+        return "a string argument is not UTF-8"
+    inner = [a for a in exc.args if isinstance(a, BaseException)]
+    return _reason(inner[-1]) if inner else (str(exc) or type(exc).__name__)
+
+
+def _flatten(bundle, messages: list, bundles: list) -> None:
+    bundles.append(bundle.num_contents)
+    for item in bundle:
+        if hasattr(item, "address"):
+            messages.append(item)
+        else:
+            _flatten(item, messages, bundles)
+
+
+def _packet_problem(data: bytes, depth: int = 0) -> str | None:
+    """Why ``data`` is not an OSC message or bundle (framing and type tags only), else None."""
+    if not data:
+        return "empty datagram"
+    if len(data) % 4:
+        return f"{len(data)} bytes, not a multiple of 4"
+    if data.startswith(b"/"):
+        return _message_problem(data)
+    if not data.startswith(_BUNDLE_TAG):
+        return f"neither an OSC message nor a bundle (starts with {data[:8]!r})"
+    if depth > 8:
+        return "bundles nested more than 8 deep"
+    if len(data) < 16:
+        return "bundle shorter than its time tag"
+    i = 16
+    while i < len(data):
+        if i + 4 > len(data):
+            return "bundle element size cut short"
+        n = int.from_bytes(data[i:i + 4], "big", signed=True)
+        i += 4
+        if n <= 0 or n % 4 or i + n > len(data):
+            return f"bundle element of size {n} with {len(data) - i} bytes left"
+        problem = _packet_problem(data[i:i + n], depth + 1)
+        if problem:
+            return f"in a bundle: {problem}"
+        i += n
+    return None
+
+
+def _message_problem(data: bytes) -> str | None:
+    """Address and type tag string readable, every tag one python-osc decodes."""
+    from pythonosc.parsing import osc_types
+
+    try:
+        _, i = osc_types.get_string(data, 0)
+        if i == len(data):
+            return None  # no type tag string: a message without arguments (old OSC)
+        tags, _ = osc_types.get_string(data, i)
+    except (osc_types.ParseError, UnicodeDecodeError) as exc:
+        return f"unreadable address or type tags ({exc})"[:200]
+    if not tags.startswith(","):
+        return f"type tags {tags[:20]!r} do not start with ','"
+    unknown = set(tags[1:]) - _KNOWN_TAGS
+    if unknown:
+        return f"unsupported OSC type tag {''.join(sorted(unknown))!r}"
+    return None
+
+
+def _args_problem(address: str, args: list) -> str | None:
+    """Why ``args`` do not start with the types :data:`SIGNATURES` names for ``address``."""
+    sig = SIGNATURES.get(address)
+    if sig is None:
+        return None
+    kinds = {"s": str, "f": float, "i": int}
+    if len(args) < len(sig) or any(type(a) is not kinds[t] for t, a in zip(sig, args)):
+        got = "".join({str: "s", float: "f", int: "i"}.get(type(a), "?") for a in args)
+        return f"{address} wants arguments {sig or 'none'}, got {got or 'none'}"
+    return None
