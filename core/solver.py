@@ -898,9 +898,14 @@ class Solver:
         rows = frame.world
         tracked = rows is not None
         rows = self._zeros if rows is None else np.ascontiguousarray(rows, dtype=np.float64)
+        if rows.ndim != 2 or rows.shape[0] != L.COUNT or rows.shape[1] < 4:     # (the step reads 33 × 4)
+            raise ValueError(f"landmark rows must be (33, ≥4), not {rows.shape}")
         out = np.empty((len(rig.names), 4))
+        t = float(frame.t)
+        if not math.isfinite(t):
+            raise ValueError(f"frame time must be a finite number of seconds, not {frame.t!r}")
         emitted, t, tracked, y = _step(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta,
-                                       float(frame.t), rows, tracked, False, out)
+                                       t, rows, tracked, False, out)
         return self._pose(out, t, tracked, y) if emitted else None
 
     def flush(self) -> list[Pose]:
@@ -943,6 +948,10 @@ class Solver:
         t = np.ascontiguousarray(t, dtype=np.float64)
         rows = np.ascontiguousarray(rows, dtype=np.float64)
         n = len(t)
+        if not np.isfinite(t).all():
+            raise ValueError("frame times must be finite numbers of seconds")
+        if rows.ndim != 3 or rows.shape[:2] != (n, L.COUNT) or rows.shape[2] < 4:
+            raise ValueError(f"rows must be (frames, 33, ≥4) for {n} frames, not {rows.shape}")
         tracked = np.ones(n, dtype=bool) if tracked is None else np.array(tracked, dtype=bool)
         rig = self._rig
         if self.config.smoothing == "offline" and n:

@@ -399,3 +399,17 @@ def test_a_roll_that_turned_while_the_arm_was_straight_is_caught_up_not_snapped(
     # (While the plane takes over, the blend itself costs the forearm a little; the catch-up at
     # most its 1.5° more.)
     assert np.all(fore <= forearm_error(snap)[0] + 1.5 + 1e-6)
+
+
+def test_bad_frames_are_refused_with_one_clear_reason():
+    """The compiled step reads 33 × 4 numbers and finite times: anything else is a ValueError
+    saying so, never a read past an array or a NaN pose."""
+    s = Solver(default_skeleton())
+    with pytest.raises(ValueError, match="33"):
+        s.solve(LandmarkFrame(0.0, np.ones((20, 5))))
+    with pytest.raises(ValueError, match="finite"):
+        s.solve(LandmarkFrame(float("nan"), np.ones((33, 5))))
+    with pytest.raises(ValueError, match="33"):
+        s.solve_rows(np.zeros(2), np.ones((2, 20, 5)))
+    with pytest.raises(ValueError, match="finite"):
+        s.solve_rows(np.array([0.0, np.inf]), np.ones((2, 33, 5)))
