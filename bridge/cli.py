@@ -1,12 +1,16 @@
 """``posebridge`` command line (CONTRACT.md). Each subcommand lives in its own module.
 
-Errors the user can fix print one line on stderr and exit non-zero; never a traceback.
+Errors the user can fix (UserError, FormatError, a bad option) print one line on stderr and exit
+2, whatever the command (:data:`USER_ERROR`, mapped in :func:`main` only); never a traceback.
 """
 from __future__ import annotations
 
 import argparse
+import importlib
 import os
 import sys
+from collections.abc import Callable
+from pathlib import Path
 
 from bridge.errors import UserError
 from protocols import FormatError
@@ -14,48 +18,118 @@ from protocols import FormatError
 __all__ = ["main", "UserError"]
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse whose usage errors are UserErrors: one line and the one exit status (main)."""
+
+    def error(self, message: str):
+        raise UserError(f"{message} (see {self.prog} --help)")
+
+
 def _run(argv: list[str]) -> int:
     from bridge import run
-    parser = argparse.ArgumentParser(prog="posebridge run", description="Stream a live or replayed person to VMC and WebSocket.")
+    parser = _Parser(prog="posebridge run", description="Stream a live or replayed person to VMC and WebSocket.")
     run.add_run_arguments(parser)
     return run.run_main(parser.parse_args(argv))
 
 
 def _convert(argv: list[str]) -> int:
     from bridge import convert
-    parser = argparse.ArgumentParser(prog="posebridge convert", description="Convert between landmark, pose and animation files.")
+    parser = _Parser(prog="posebridge convert", description="Convert between landmark, pose and animation files.")
     convert.add_convert_arguments(parser)
     return convert.convert_main(parser.parse_args(argv))
 
 
-def _bench(argv: list[str]) -> int:
-    if not argv or argv[0] in ("-h", "--help"):
-        print("usage: posebridge bench {solver,inference,outputs,vrma,pipeline} [options]")
-        return 0 if argv else 2
-    what, rest = argv[0], argv[1:]
-    if what == "solver":
-        from bridge.bench_solver import main as m
-    elif what == "inference":
-        from bridge.inference.cli import bench_inference_main as m
-    elif what == "outputs":
-        from bridge.bench_outputs import main as m
-    elif what == "vrma":
-        from bridge.bench_recording import main as m
-    elif what == "pipeline":
-        from bridge.bench_pipeline import main as m
-    else:
-        raise UserError(f"unknown benchmark {what!r}: choose solver, inference, outputs, vrma or pipeline")
-    return m(rest)
+#: ``posebridge bench NAME``: one line each, and the module whose ``main(argv)`` runs it.
+_BENCHES = {
+    "solver": ("the solver's per-frame step, batch loop and start-up", "bridge.bench_solver:main"),
+    "inference": ("per-frame pose inference time and memory on a video", "bridge.bench_inference:main"),
+    "outputs": ("what sending one frame over VMC and WebSocket costs", "bridge.bench_outputs:main"),
+    "vrma": ("a long landmark file -> .vrma, end to end", "bridge.bench_recording:main"),
+    "pipeline": ("capture -> send latency and CPU use of the live pipeline", "bridge.bench_pipeline:main"),
+}
 
 
-def _models(argv: list[str]) -> int:
-    if not argv or argv[0] != "install":
-        raise UserError("usage: posebridge models install")
-    from bridge.inference.cli import models_install_main
-    return models_install_main(argv[1:])
+def _vmc_monitor(argv: list[str]) -> int:
+    from bridge import vmc_monitor
+    parser = _Parser(
+        prog="posebridge vmc monitor",
+        description="Listen where a VMC receiver would and show what arrives: senders, frames, bones and "
+                    "blend shapes per second, root and hips positions, bundle sizes, message types, "
+                    "malformed datagrams. Ctrl+C (or --duration) stops it with a summary line.")
+    vmc_monitor.add_monitor_arguments(parser)
+    return vmc_monitor.monitor_main(parser.parse_args(argv))
 
 
-COMMANDS = {"run": _run, "convert": _convert, "bench": _bench, "models": _models}
+_VMC = {"monitor": ("a live view of the VMC stream arriving on a UDP port (what a sender sends)", _vmc_monitor)}
+
+
+def _group(name: str, subcommands: dict[str, tuple[str, str | Callable[[list[str]], int]]], argv: list[str]) -> int:
+    """``posebridge NAME SUB …``: help listing the subcommands, or SUB's own ``main(argv)`` (a
+    function, or "module:function" imported only when that subcommand runs)."""
+    usage = f"usage: posebridge {name} {{{','.join(subcommands)}}} [options]"
+    if argv and argv[0] in ("-h", "--help"):
+        width = max(map(len, subcommands))
+        print(usage + "\n" + "".join(f"  {k:<{width}}  {d}\n" for k, (d, _) in subcommands.items())
+              + f"'posebridge {name} COMMAND --help' for its options.")
+        return 0
+    if not argv:
+        raise UserError(f"{name} needs a command: {' or '.join(subcommands)} (posebridge {name} --help)")
+    entry = subcommands.get(argv[0])
+    if entry is None:
+        raise UserError(f"unknown {name} command {argv[0]!r}: choose {' or '.join(subcommands)}")
+    return _call(entry[1], argv[1:])
+
+
+def _call(main: str | Callable[[list[str]], int], argv: list[str]) -> int:
+    """Run ``main(argv)``; a "module:function" is imported only now (a command's imports are its own)."""
+    if isinstance(main, str):
+        module, _, func = main.partition(":")
+        main = getattr(importlib.import_module(module), func)
+    return main(argv)
+
+
+COMMANDS = {
+    "run": ("stream a camera, video or landmark file to VMC and WebSocket (and record)", _run),
+    "convert": ("video/landmarks -> .landmarks.jsonl, .pose.jsonl, .vrma, .vrm, .bvh", _convert),
+    "bench": ("measure speed: " + ", ".join(_BENCHES), lambda argv: _group("bench", _BENCHES, argv)),
+    # models parses its own arguments (install and its options) in bridge/inference/models.py.
+    "models": ("install: fetch the BlazePose models and convert them to ONNX (once)",
+               lambda argv: _call("bridge.inference.models:main", argv)),
+    "vmc": ("monitor: show the VMC stream arriving on a port", lambda argv: _group("vmc", _VMC, argv)),
+}
+
+#: The exit status of an error the user can fix (bad option, bad input file, busy port), the same
+#: for every command; argparse exits with 2 for its own errors too. 1 is left for failures at run
+#: time (a recorder that could not write), 130 for Ctrl+C.
+USER_ERROR = 2
+
+#: The checkout's pyproject.toml when running from one (bridge/ beside it).
+_PYPROJECT = Path(__file__).resolve().parents[1] / "pyproject.toml"
+
+
+def version(pyproject: Path = _PYPROJECT) -> str:
+    """posebridge's version: the installed distribution's (importlib.metadata), else, running
+    from a checkout that is not installed, its pyproject.toml's; "unknown" when neither says."""
+    from importlib import metadata
+    try:
+        return metadata.version("posebridge")
+    except metadata.PackageNotFoundError:
+        pass
+    try:
+        import tomllib
+        project = tomllib.loads(pyproject.read_text(encoding="utf-8")).get("project", {})
+        if project.get("name") == "posebridge" and isinstance(project.get("version"), str):
+            return project["version"]
+    except (OSError, ValueError):
+        pass
+    return "unknown"
+
+
+def _help() -> str:
+    width = max(map(len, COMMANDS))
+    return (f"usage: posebridge {{{','.join(COMMANDS)}}} ... | --version\n"
+            + "".join(f"  {k:<{width}}  {d}\n" for k, (d, _) in COMMANDS.items())
+            + "'posebridge COMMAND --help' for its options.")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -64,21 +138,30 @@ def main(argv: list[str] | None = None) -> int:
     # one-line error rule; our messages say what went wrong.
     os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
     os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
-    if not argv or argv[0] in ("-h", "--help"):
-        print("usage: posebridge {run,convert,bench,models} ...\n"
-              "  run       stream a camera, video or landmark file to VMC and WebSocket (and record)\n"
-              "  convert   video/landmarks → .landmarks.jsonl, .pose.jsonl, .vrma, .vrm, .bvh\n"
-              "  bench     solver | inference | outputs | vrma | pipeline\n"
-              "  models    install: fetch and convert the BlazePose models")
-        return 0 if argv else 2
+    if argv and argv[0] in ("-h", "--help"):
+        print(_help())
+        return 0
+    if argv and argv[0] in ("-V", "--version"):
+        print(f"posebridge {version()}")
+        return 0
+    if not argv:
+        print(_help(), file=sys.stderr)
+        return USER_ERROR
     cmd = COMMANDS.get(argv[0])
     try:
         if cmd is None:
-            raise UserError(f"unknown command {argv[0]!r}; try: posebridge --help")
-        return cmd(argv[1:])
+            raise UserError(f"unknown command {argv[0]!r}: choose {', '.join(COMMANDS)} (posebridge --help)")
+        return cmd[1](argv[1:])
     except (UserError, FormatError) as exc:
+        # The one place a user error becomes an exit status.
         print(f"posebridge: error: {exc}", file=sys.stderr)
-        return 2
+        return USER_ERROR
+    except SystemExit as exc:
+        # argparse's --help (0) and its usage errors (2) — returned, so main() is callable in-process.
+        if exc.code is None or isinstance(exc.code, int):
+            return exc.code or 0
+        print(f"posebridge: error: {exc.code}", file=sys.stderr)   # sys.exit("message")
+        return USER_ERROR
     except KeyboardInterrupt:
         return 130
 
