@@ -39,6 +39,8 @@ class RunSettings:
     ws: str = "127.0.0.1:8765"
     no_ws: bool = False
     record: list[str] = field(default_factory=list)
+    overwrite: bool = False             # an existing --record file may be replaced
+    append: bool = False                # an existing --record journal gets the new frames added
     avatar: str | None = None
     mirror: bool = False
     no_smoothing: bool = False          # an alias of smoothing = "off"; resolve() keeps the two agreeing
@@ -60,6 +62,7 @@ class RunSettings:
 
 _TYPES: dict[str, tuple[type, ...]] = {
     "source": (str,), "vmc": (list,), "no_vmc": (bool,), "vmc_profile": (str,), "ws": (str,), "no_ws": (bool,), "record": (list,),
+    "overwrite": (bool,), "append": (bool,),
     "avatar": (str,), "mirror": (bool,), "no_smoothing": (bool,),
     "smoothing": (str,), "smoothing_lag": (int,), "smoothing_strength": (int, float), "loop": (bool,), "speed": (int, float),
     "fps": (int, float), "duration": (int, float), "allow_remote": (bool,), "token": (str,),

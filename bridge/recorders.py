@@ -4,13 +4,20 @@
   appended and flushed per frame by :class:`protocols.landmarks_file.LandmarkJournal`.
 - ``.pose.jsonl``: every solved pose (VRM1 normalized), flushed per frame by
   :class:`protocols.pose_file.PoseJournal`. ``kill -9`` loses at most the frame in flight.
-- ``.vrma`` / ``.vrm``: poses kept in memory and written on stop through a temporary file and a
-  rename, so the path holds either nothing or a complete file. The writers
-  (``protocols.vrma.write_vrma``, ``protocols.vrm_bake.write_baked_vrm``) are imported when the
+  With ``append``, both add to an existing journal: the new frames' ``t`` continue one frame
+  interval after its last frame (readers skip frames whose ``t`` goes backwards).
+- ``.vrma`` / ``.vrm`` / ``.bvh``: poses kept in memory and written once, on stop, by writers that
+  write atomically (a temporary file and a rename: the path holds either its old content or the
+  complete new file). The writers (``protocols.vrma.write_vrma``,
+  ``protocols.vrm_bake.write_baked_vrm``, ``protocols.bvh.write_bvh``) are imported when the
   recorder is created, so a missing writer is reported before the run starts, not at its end.
+
+Whether a path may be recorded to at all (an existing file, an input) is the command's check
+(``bridge.errors.check_output``); recorders replace or append as they are told.
 """
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import os
 from pathlib import Path
@@ -39,17 +46,37 @@ def kind_of(path: str | os.PathLike) -> str:
 
 
 class _JournalRecorder:
-    """A journal (landmark or pose) written and flushed frame by frame."""
+    """A journal (landmark or pose) written and flushed frame by frame.
+
+    ``step``: seconds between frames, the gap left after an existing journal's last frame when
+    appending to it."""
 
     wants_landmarks = False
 
-    def __init__(self, path: str | os.PathLike, journal):
+    def __init__(self, path: str | os.PathLike, journal, step: float):
         self.path = Path(path)
         try:
             self._j = journal(self.path)
         except OSError as exc:
             raise RecorderError(f"cannot record {path}: {exc.strerror or exc}") from None
+        except FormatError as exc:       # appending to a file that is not this kind of journal
+            raise RecorderError(f"cannot append to {path}: {exc}") from None
         self.frames = 0
+        end = self._j.appended_to
+        self.appended = end is not None      # frames go after an existing journal's
+        last_t = end.last.get("t") if end is not None and end.last is not None else None
+        # The first new frame lands one step after the journal's last; later ones keep their spacing.
+        self._resume = float(last_t) + step if isinstance(last_t, (int, float)) and not isinstance(last_t, bool) \
+            else None
+        self._offset: float | None = None
+
+    def _t(self, t: float) -> float:
+        """``t`` on the journal's clock (shifted only when appending)."""
+        if self._resume is None:
+            return t
+        if self._offset is None:
+            self._offset = self._resume - t
+        return t + self._offset
 
     def write_landmarks(self, frame: LandmarkFrame) -> None:
         pass
@@ -64,19 +91,23 @@ class _JournalRecorder:
 class LandmarkRecorder(_JournalRecorder):
     wants_landmarks = True
 
-    def __init__(self, path: str | os.PathLike, header: LandmarkHeader):
-        super().__init__(path, lambda p: LandmarkJournal(p, header))
+    def __init__(self, path: str | os.PathLike, header: LandmarkHeader, append: bool = False, step: float = 1 / 30):
+        super().__init__(path, lambda p: LandmarkJournal(p, header, append), step)
 
     def write_landmarks(self, frame: LandmarkFrame) -> None:
+        if self._resume is not None:
+            frame = LandmarkFrame(self._t(frame.t), frame.world, frame.image)   # a copy: others share it
         self._j.write(frame)
         self.frames += 1
 
 
 class PoseRecorder(_JournalRecorder):
-    def __init__(self, path: str | os.PathLike, header: PoseHeader):
-        super().__init__(path, lambda p: PoseJournal(p, header))
+    def __init__(self, path: str | os.PathLike, header: PoseHeader, append: bool = False, step: float = 1 / 30):
+        super().__init__(path, lambda p: PoseJournal(p, header, append), step)
 
     def write_pose(self, pose: Pose) -> None:
+        if self._resume is not None:
+            pose = dataclasses.replace(pose, t=self._t(pose.t))
         self._j.write(pose)
         self.frames += 1
 
@@ -90,12 +121,14 @@ def _writer(module: str, name: str, what: str) -> Callable:
 
 
 class AnimationRecorder:
-    """Collects poses and writes them on :meth:`close` with ``write(tmp_path, poses)``, then renames.
+    """Collects poses and writes them on :meth:`close` with ``write(path, poses)``, a writer that
+    writes atomically itself (``protocols.glb.write_atomic``), so the file is written once.
 
     Nothing is written for a run that solved no frame (a file with no frames is no animation).
     """
 
     wants_landmarks = False
+    appended = False
 
     def __init__(self, path: str | os.PathLike, write: Callable[[Path, list[Pose]], None]):
         self.path = Path(path)
@@ -114,24 +147,19 @@ class AnimationRecorder:
         self.poses.append(pose)
 
     def close(self) -> None:
-        if not self.poses:
-            return
-        # Same folder (same filesystem: the rename is atomic), same suffix (writers may check it).
-        tmp = self.path.with_name(f".{self.path.stem}.partial-{os.getpid()}{self.path.suffix}")
-        try:
-            self._write(tmp, self.poses)
-            os.replace(tmp, self.path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
+        poses, self.poses = self.poses, []     # written once, even if close() is called again
+        if poses:
+            self._write(self.path, poses)
 
 
 def make_recorders(paths: list[str], *, skeleton: Skeleton, avatar, avatar_label: str, mirror: bool,
-                   source: str, fps: float | None) -> list:
+                   source: str, fps: float | None, append: bool = False) -> list:
     """One recorder per path; raises RecorderError (one line) for a path that cannot be recorded.
 
     ``avatar`` is the loaded ``protocols.vrm.Avatar`` the ``.vrm`` is baked into (required for
-    ``.vrm``); ``skeleton`` the rest skeleton the ``.vrma`` uses.
+    ``.vrm``); ``skeleton`` the rest skeleton the ``.vrma`` uses. ``append``: journals add to an
+    existing file (``fps``, else 30, spaces the first new frame from its last); other files are
+    replaced.
     """
     seen = set()
     for p in paths:
@@ -140,32 +168,36 @@ def make_recorders(paths: list[str], *, skeleton: Skeleton, avatar, avatar_label
         if key in seen:
             raise RecorderError(f"cannot record {p} twice")
         seen.add(key)
-    out = []
+    step = 1.0 / (fps or 30.0)
+    made: dict[str, object] = {}
+    # Files written on stop first (creating them touches no file), journals last: a path that
+    # cannot be recorded is refused before any journal is opened (and an existing one replaced).
+    order = sorted(paths, key=lambda p: kind_of(p) in (".landmarks.jsonl", ".pose.jsonl"))
     try:
-        for p in paths:
+        for p in order:
             kind = kind_of(p)
             if kind == ".landmarks.jsonl":
-                out.append(LandmarkRecorder(p, LandmarkHeader(fps=fps, source=source)))
+                made[p] = LandmarkRecorder(p, LandmarkHeader(fps=fps, source=source), append, step)
             elif kind == ".pose.jsonl":
-                out.append(PoseRecorder(p, PoseHeader(mirror=mirror, avatar=avatar_label)))
+                made[p] = PoseRecorder(p, PoseHeader(mirror=mirror, avatar=avatar_label), append, step)
             elif kind == ".vrma":
                 write_vrma = _writer("protocols.vrma", "write_vrma", p)
-                out.append(AnimationRecorder(p, lambda tmp, poses, w=write_vrma: w(tmp, poses, skeleton)))
+                made[p] = AnimationRecorder(p, lambda path, poses, w=write_vrma: w(path, poses, skeleton))
             elif kind == ".bvh":
                 write_bvh = _writer("protocols.bvh", "write_bvh", p)
-                out.append(AnimationRecorder(p, lambda tmp, poses, w=write_bvh: w(tmp, poses, skeleton)))
+                made[p] = AnimationRecorder(p, lambda path, poses, w=write_bvh: w(path, poses, skeleton))
             else:
                 if avatar is None:
                     raise RecorderError(f"cannot record {p}: a baked .vrm needs --avatar FILE.vrm "
                                         f"(or the bundled mannequin, which this install lacks)")
                 bake = _writer("protocols.vrm_bake", "write_baked_vrm", p)
-                out.append(AnimationRecorder(p, lambda tmp, poses, w=bake: w(tmp, avatar, poses)))
+                made[p] = AnimationRecorder(p, lambda path, poses, w=bake: w(path, avatar, poses))
     except RecorderError:
-        for r in out:
+        for r in made.values():
             r.close()
         raise
     except OSError as exc:
-        for r in out:
+        for r in made.values():
             r.close()
         raise RecorderError(f"cannot record {exc.filename or paths}: {exc.strerror or exc}") from None
-    return out
+    return [made[p] for p in paths]

@@ -1,11 +1,20 @@
 """Append-only JSON Lines journals: a header line, then one object per frame, flushed every
-frame so a crash (even ``kill -9``) loses at most the frame being written."""
+frame so a crash (even ``kill -9``) loses at most the frame being written.
+
+A journal can be reopened to add frames to it (``append=True``): its header stays, and the
+caller continues its clock from :attr:`JournalEnd.last` (readers skip frames whose ``t`` goes
+backwards).
+"""
 from __future__ import annotations
 
+import codecs
 import json
 import os
+from dataclasses import dataclass
 from pathlib import Path
-from typing import IO
+from typing import IO, Iterator
+
+from protocols import FormatError
 
 
 def json_line(obj: dict) -> str:
@@ -13,14 +22,109 @@ def json_line(obj: dict) -> str:
     return json.dumps(obj, separators=(",", ":")) + "\n"
 
 
-class JsonlJournal:
-    """Writes ``header`` as line 1, then :meth:`write_obj` appends one JSON object per line."""
+@dataclass
+class JournalEnd:
+    """What appending to an existing journal needs to know.
 
-    def __init__(self, path: str | os.PathLike, header: dict):
+    header: line 1. last: the last frame object that reads as JSON (None: no frame yet).
+    keep: bytes of the file to keep — all of it, less a crashed writer's unterminated last line
+    that is not JSON (no reader reads it; left there it would glue onto the first new frame).
+    needs_newline: the kept bytes end without a newline (a complete last line cut off before it).
+    """
+
+    header: dict
+    last: dict | None
+    keep: int
+    needs_newline: bool
+
+
+def _object(line: bytes) -> dict | None:
+    try:
+        obj = json.loads(line)
+    except (ValueError, UnicodeDecodeError):
+        return None
+    return obj if isinstance(obj, dict) else None
+
+
+def _lines_backwards(fh, start: int, end: int, chunk: int = 1 << 16) -> Iterator[bytes]:
+    """The lines of bytes ``[start, end)`` of ``fh``, last first, without their newlines; the
+    first one given is what follows the last newline (empty when the range ends with one)."""
+    pos, rest = end, b""
+    while pos > start:
+        n = min(chunk, pos - start)
+        pos -= n
+        fh.seek(pos)
+        parts = (fh.read(n) + rest).split(b"\n")
+        rest = parts[0]
+        yield from reversed(parts[1:])
+    yield rest
+
+
+def read_journal_end(path: str | os.PathLike) -> JournalEnd:
+    """Header and last frame of a journal, reading only its first line and its end.
+
+    Raises FormatError (one line) when the file cannot be read or line 1 is not a JSON object.
+    """
+    try:
+        fh = open(path, "rb")
+    except OSError as exc:
+        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
+    with fh:
+        first = fh.readline()
+        header = _object(first.removeprefix(codecs.BOM_UTF8))
+        if header is None:
+            raise FormatError(f"{path}:1: not a journal: the header is not a JSON object")
+        size = fh.seek(0, os.SEEK_END)
+        keep, needs_newline, last = size, not first.endswith(b"\n"), None
+        if len(first) < size:
+            lines = _lines_backwards(fh, len(first), size)
+            tail = next(lines)
+            if tail.strip():
+                last = _object(tail)
+                if last is None:
+                    keep -= len(tail)
+                else:
+                    needs_newline = True
+            for line in lines:
+                if last is not None:
+                    break
+                if line.strip():
+                    last = _object(line)
+    return JournalEnd(header, last, keep, needs_newline)
+
+
+class JsonlJournal:
+    """Writes ``header`` as line 1, then :meth:`write_obj` appends one JSON object per line.
+
+    ``append=True`` with a journal already at ``path``: its header stays and new lines follow its
+    last one (:attr:`appended_to` describes what was there). The existing header must agree with
+    ``header`` on ``format``, ``version`` and the keys in :attr:`MATCH`, else FormatError.
+    """
+
+    #: Header keys whose values must agree for frames to be appended to an existing journal.
+    MATCH: tuple[str, ...] = ()
+
+    def __init__(self, path: str | os.PathLike, header: dict, append: bool = False):
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._fh: IO[str] | None = open(self.path, "w", encoding="utf-8")
-        self.write_obj(header)
+        self.appended_to: JournalEnd | None = None
+        if append and self.path.is_file() and self.path.stat().st_size > 0:
+            end = read_journal_end(self.path)
+            for key in ("format", "version", *self.MATCH):
+                if end.header.get(key) != header.get(key):
+                    raise FormatError(f"{self.path}: cannot append: its header has {key} "
+                                      f"{end.header.get(key)!r}, this recording {header.get(key)!r}; "
+                                      f"record to another file")
+            if end.keep < self.path.stat().st_size:
+                os.truncate(self.path, end.keep)
+            self._fh: IO[str] | None = open(self.path, "a", encoding="utf-8")
+            if end.needs_newline:
+                self._fh.write("\n")
+            self.appended_to = end
+            self._fh.flush()
+        else:
+            self._fh = open(self.path, "w", encoding="utf-8")
+            self.write_obj(header)
 
     def write_obj(self, obj: dict) -> None:
         if self._fh is None:

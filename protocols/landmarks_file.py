@@ -377,10 +377,13 @@ def load_landmark_arrays(path, fps: float | None = None, report: ReadReport | No
 
 
 class LandmarkJournal(JsonlJournal):
-    """Appends frames to a ``.landmarks.jsonl`` file, flushed each frame so a crash loses ≤ 1 frame."""
+    """Appends frames to a ``.landmarks.jsonl`` file, flushed each frame so a crash loses ≤ 1 frame.
+    ``append``: add to an existing journal of the same skeleton (see ``JsonlJournal``)."""
 
-    def __init__(self, path: str | os.PathLike, header: LandmarkHeader):
-        super().__init__(path, header.to_json())
+    MATCH = ("skeleton",)
+
+    def __init__(self, path: str | os.PathLike, header: LandmarkHeader, append: bool = False):
+        super().__init__(path, header.to_json(), append)
 
     def write(self, frame: LandmarkFrame) -> None:
         self.write_obj(frame_to_json(frame))

@@ -163,10 +163,13 @@ def read_pose_file(path, report: ReadReport | None = None) -> tuple[PoseHeader, 
 
 
 class PoseJournal(JsonlJournal):
-    """Appends poses to a ``.pose.jsonl``, flushed every frame."""
+    """Appends poses to a ``.pose.jsonl``, flushed every frame. ``append``: add to an existing
+    journal of the same space, mirroring and avatar (see ``JsonlJournal``)."""
 
-    def __init__(self, path: str | os.PathLike, header: PoseHeader):
-        super().__init__(path, header.to_json())
+    MATCH = ("space", "mirror", "avatar")
+
+    def __init__(self, path: str | os.PathLike, header: PoseHeader, append: bool = False):
+        super().__init__(path, header.to_json(), append)
 
     def write(self, pose: Pose) -> None:
         self.write_obj(pose_to_json(pose))
