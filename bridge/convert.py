@@ -4,16 +4,26 @@ INPUT: a ``*.landmarks.jsonl``, a MediaPipe-style JSON array (with ``--fps``), a
 (to rebuild a recording, e.g. after a crash), or a video / image / folder of images (inference).
 OUTPUT: ``.landmarks.jsonl``, ``.pose.jsonl``, ``.vrma``, ``.vrm`` (the ``--avatar`` model, default the
 bundled mannequin, with the motion baked in), ``.bvh``.
+
+The output is written once, atomically: it holds its old content (or does not exist) until the
+complete new file replaces it. An existing output needs ``--overwrite``; an output that is an
+input (INPUT, ``--avatar``) is refused. Progress shows on a terminal (:mod:`bridge.progress`);
+Ctrl+C leaves nothing under the output's name and exits 130.
 """
 from __future__ import annotations
 
 import argparse
+import contextlib
+import os
 import sys
 from pathlib import Path
+from typing import Iterator
 
 from bridge.avatars import resolve
-from bridge.errors import UserError
+from bridge.errors import INTERRUPTED_EXIT, UserError, check_output
+from bridge.progress import Progress
 from core.landmarks import LandmarkFrame
+from protocols import FormatError
 from core.pose import Pose
 from core.skeleton import Skeleton
 from core.solver import MAX_SMOOTHING_LAG, SMOOTHING_MODES, Solver, SolverConfig
@@ -29,6 +39,7 @@ MAX_WARNINGS = 20
 def add_convert_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("input", help="landmark file, JSON landmark array, pose file, video, image or image folder")
     p.add_argument("-o", "--output", required=True, help="output file: " + ", ".join(OUTPUTS))
+    p.add_argument("--overwrite", action="store_true", help="replace OUTPUT if it exists")
     p.add_argument("--avatar", help="VRM 0.x/1.0 avatar whose skeleton to solve for (and, for .vrm output, the model"
                                     " the motion is baked into; default: the bundled mannequin)")
     p.add_argument("--mirror", action="store_true", help="make the avatar the person's mirror image")
@@ -44,7 +55,9 @@ def add_convert_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fps", type=float, help="frame rate of a JSON landmark array or image folder; resampling rate for .vrma/.vrm")
     p.add_argument("--tolerance", type=float, metavar="DEG", help="keyframe reduction bound for .vrma/.vrm, degrees")
     p.add_argument("--mode", choices=("image", "video"), default="video", help="inference mode for video input")
-    p.add_argument("--provider", default="cpu", help="onnxruntime execution provider (cpu, cuda, coreml, directml)")
+    p.add_argument("--provider", default="cpu", metavar="NAME",
+                   help="onnxruntime execution provider for video input: cpu (default), cuda, tensorrt, coreml, "
+                        "directml, openvino (those the installed onnxruntime has)")
     p.add_argument("--threads", type=int, help="inference threads")
 
 
@@ -81,25 +94,69 @@ def _warn(report: ReadReport, path: str) -> None:
         print(f"posebridge: warning: {len(lines) - MAX_WARNINGS} more skipped lines in {path}", file=sys.stderr)
 
 
-def _infer(args) -> tuple[LandmarkHeader, list[LandmarkFrame]]:
+def open_inference(input: str, mode: str = "video", fps: float | None = None, threads: int | None = None,
+                   provider: str = "cpu", smooth: bool = True
+                   ) -> tuple[LandmarkHeader, Iterator[LandmarkFrame], int | None]:
+    """Pose inference over a video, image, folder of images or ``camera:N``.
+
+    Returns the landmark file header (``fps``: ``fps`` if given, else the video's own rate, else
+    the image folder rate), an iterator of LandmarkFrames (MediaPipe world/image frames, ``t`` in
+    seconds of the source; ``world`` None where no person was found) that runs the estimator
+    frame by frame and closes it at its end, and the number of frames if known. ``smooth``: the
+    estimator's own landmark filter. Raises UserError (one line) when the input or the models
+    cannot be opened.
+    """
     try:
-        from bridge.inference import PoseEstimator
-        from bridge.inference.sources import open_frame_source
+        from bridge.inference import PoseEstimator, sources
+        from bridge.inference.models import ModelsUnavailable
     except ImportError as exc:  # pragma: no cover - only without the inference package
         raise UserError(f"pose inference is not available: {exc}") from None
-    from bridge.inference.models import ModelsUnavailable
     try:
-        # Raw landmarks: the solver filters them once (the estimator's filter would add its lag).
-        est = PoseEstimator(mode=args.mode, threads=args.threads, provider=args.provider, smooth=False)
+        images = sources.open_frame_source(input, fps)
+    except FormatError as exc:
+        raise UserError(str(exc)) from None
+    kind = sources.source_kind(input)
+    if mode == "video" and kind == "image":
+        mode = "image"  # one still: nothing to track
+    try:
+        est = PoseEstimator(mode=mode, threads=threads, provider=provider, smooth=smooth)
     except (ModelsUnavailable, ValueError) as exc:
         raise UserError(str(exc)) from None
+    header_fps = fps
+    if header_fps is None and kind == "video":
+        import cv2
+
+        cap = cv2.VideoCapture(input)
+        native = cap.get(cv2.CAP_PROP_FPS)
+        cap.release()
+        header_fps = float(native) if native and native > 0 else None
+    elif header_fps is None and kind == "folder":
+        header_fps = sources.DEFAULT_IMAGE_FPS
+    header = LandmarkHeader(fps=header_fps, source=Path(input).name if kind != "camera" else input,
+                            extra={"producer": f"posebridge BlazePose GHUM 3D full (onnxruntime), {mode} mode"})
+
+    def frames() -> Iterator[LandmarkFrame]:
+        try:
+            for t, img in images:
+                yield est.process(img, t)
+        finally:
+            est.close()
+
+    return header, frames(), sources.frame_count(input)
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """A temporary name beside ``path`` to write to; it becomes ``path`` (one rename, atomic on
+    one filesystem) when the block completes, and is removed if the block raises or is
+    interrupted — ``path`` then keeps what it held."""
+    p = Path(path)
+    tmp = p.with_name(f".{p.name}.partial-{os.getpid()}")
     try:
-        frames = [est.process(img, t) for t, img in open_frame_source(args.input, args.fps)]
+        yield tmp
+        os.replace(tmp, p)
     finally:
-        est.close()
-    if not frames:
-        raise UserError(f"{args.input}: no frames could be read")
-    return LandmarkHeader(fps=args.fps, source=Path(args.input).name), frames
+        tmp.unlink(missing_ok=True)
 
 
 def write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: PoseHeader,
@@ -114,8 +171,9 @@ def write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: Po
 def _write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: PoseHeader,
                  fps: float | None, tolerance: float | None) -> None:
     kind = _suffix(path, OUTPUTS)
+    # .vrma, .vrm and .bvh writers write atomically themselves; the pose file is written here so.
     if kind == ".pose.jsonl":
-        with PoseJournal(path, header) as j:
+        with atomic_path(path) as tmp, PoseJournal(tmp, header) as j:
             for p in poses:
                 j.write(p)
     elif kind == ".vrma":
@@ -140,7 +198,8 @@ def write_solved(path: str, t, tracked, local, hips, skel: Skeleton, avatar, hea
     A pose file is written in bulk; the others take Pose objects."""
     if _suffix(path, OUTPUTS) == ".pose.jsonl":
         try:
-            write_pose_file(path, header, t, tracked, tuple(skel.names), local, hips)
+            with atomic_path(path) as tmp:
+                write_pose_file(tmp, header, t, tracked, tuple(skel.names), local, hips)
         except OSError as exc:
             raise UserError(f"cannot write {path}: {exc.strerror or exc}") from None
         return
@@ -158,6 +217,21 @@ def avatar_label(avatar: str | None) -> str:
 
 
 def convert_main(args: argparse.Namespace) -> int:
+    """``posebridge convert``; Ctrl+C: one line on what was kept, exit 130."""
+    progress = Progress()
+    existed = Path(args.output).exists()
+    try:
+        return _convert(args, progress)
+    except KeyboardInterrupt:
+        progress.clear()
+        kept = f"{args.output} is as it was" if existed else f"{args.output} was not created"
+        print(f"posebridge: interrupted {progress.where()}: nothing written ({kept})", file=sys.stderr)
+        return INTERRUPTED_EXIT
+    finally:
+        progress.clear()
+
+
+def _convert(args: argparse.Namespace, progress: Progress) -> int:
     out_kind = _suffix(args.output, OUTPUTS)
     if out_kind is None:
         raise UserError(f"{args.output}: unknown output type; use one of {', '.join(OUTPUTS)}")
@@ -169,46 +243,90 @@ def convert_main(args: argparse.Namespace) -> int:
     inp = args.input
     if not Path(inp).exists() and not inp.startswith("camera:"):
         raise UserError(f"{inp}: no such file or folder")
+    check_output(args.output, "-o", {"INPUT": inp, "--avatar": args.avatar}, overwrite=args.overwrite)
     skel, avatar = resolve(args.avatar)
     report = ReadReport()
 
     if inp.lower().endswith(".pose.jsonl"):
         if out_kind == ".landmarks.jsonl":
             raise UserError("a pose file holds no landmarks: it cannot become a .landmarks.jsonl")
+        progress.stage("reading")
         header, poses = read_pose_file(inp, report)
         _warn(report, inp)
         if not poses:
             raise UserError(f"{inp}: no usable frames")
+        progress.stage(f"writing {_frames(len(poses))}")
         write_poses(args.output, poses, skel, avatar, header, args.fps, args.tolerance)
+        progress.clear()
         print(f"posebridge: wrote {args.output} ({_frames(len(poses))})", file=sys.stderr)
         return 0
 
+    inferred = ""
     if _suffix(inp, LANDMARK_INPUTS):
         # Read in bulk, as arrays; image rows are kept only where they are written back out.
+        progress.stage("reading")
         lheader, lm = load_landmark_arrays(inp, args.fps, report, keep_image=out_kind == ".landmarks.jsonl")
         _warn(report, inp)
     else:
-        if out_kind == ".landmarks.jsonl":
-            from bridge.inference.cli import convert_to_landmarks
-            return convert_to_landmarks(inp, args.output, mode=args.mode, fps=args.fps, threads=args.threads,
-                                        provider=args.provider, smooth=cfg.smoothing != "off")
-        lheader, frames = _infer(args)
-        lm = LandmarkArrays.from_frames(frames)
+        # Landmarks written out keep the estimator's own filter unless smoothing is off; for
+        # poses the solver filters them once (the estimator's filter would add its lag).
+        lheader, frames, total = open_inference(inp, args.mode, args.fps, args.threads, args.provider,
+                                                smooth=out_kind == ".landmarks.jsonl" and cfg.smoothing != "off")
+        progress.stage("inference", total=total, counting=True)
+        with contextlib.closing(frames):
+            if out_kind == ".landmarks.jsonl":
+                return infer_to_landmarks(inp, args.output, lheader, frames, progress)
+            collected = []
+            for f in frames:
+                collected.append(f)
+                progress.step()
+        if not collected:
+            raise UserError(f"{inp}: no frames could be read")
+        inferred = f"; inference: {progress.summary()}"
+        lm = LandmarkArrays.from_frames(collected)
     if not len(lm):
         raise UserError(f"{inp}: no usable frames")
 
     if out_kind == ".landmarks.jsonl":
+        progress.stage(f"writing {_frames(len(lm))}")
         try:
-            with LandmarkJournal(args.output, lheader) as j:
+            with atomic_path(args.output) as tmp, LandmarkJournal(tmp, lheader) as j:
                 for f in lm.frames():
                     j.write(f)
         except OSError as exc:
             raise UserError(f"cannot write {args.output}: {exc.strerror or exc}") from None
     else:
         # The whole clip as arrays: the solver's batch path, then the bulk writers.
+        progress.stage(f"solving {_frames(len(lm))}")
         local, hips, tracked = Solver(skel, cfg).solve_rows(lm.t, lm.world, lm.tracked)
         header = PoseHeader(mirror=args.mirror, avatar=avatar_label(args.avatar),
                             extra={"source": lheader.source} if lheader.source else {})
+        progress.stage(f"writing {_frames(len(lm))}")
         write_solved(args.output, lm.t, tracked, local, hips, skel, avatar, header, args.fps, args.tolerance)
-    print(f"posebridge: wrote {args.output} ({_frames(len(lm))})", file=sys.stderr)
+    progress.clear()
+    print(f"posebridge: wrote {args.output} ({_frames(len(lm))}{inferred})", file=sys.stderr)
+    return 0
+
+
+def infer_to_landmarks(inp: str, output: str, header: LandmarkHeader, frames: Iterator[LandmarkFrame],
+                       progress: Progress, report: bool = True) -> int:
+    """Stream ``frames`` inferred from ``inp`` into the landmark file ``output``, under a temporary
+    name until complete; ``report``: print the final line. Returns 0; UserError (one line) when
+    no frame could be read or the file cannot be written."""
+    n = tracked = 0
+    try:
+        with atomic_path(output) as tmp, LandmarkJournal(tmp, header) as journal:
+            for frame in frames:
+                journal.write(frame)
+                n += 1
+                tracked += frame.world is not None
+                progress.step()
+            if not n:
+                raise UserError(f"{inp}: no frames could be read")
+    except OSError as exc:
+        raise UserError(f"cannot write {output}: {exc.strerror or exc}") from None
+    progress.clear()
+    if report:
+        print(f"posebridge: wrote {output} ({_frames(n)}, a person in {tracked}; inference: {progress.summary()})",
+              file=sys.stderr)
     return 0

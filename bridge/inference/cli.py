@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import subprocess
@@ -58,95 +59,30 @@ def models_install_main(argv: list[str]) -> int:
 # posebridge convert … -o OUT.landmarks.jsonl
 # --------------------------------------------------------------------------------------------------
 
-class _Progress:
-    """A one-line progress bar on stderr (only when stderr is a terminal or forced)."""
-
-    def __init__(self, total: int | None, enabled: bool):
-        self.total, self.enabled = total, enabled
-        self.n, self.t0, self.last = 0, time.monotonic(), 0.0
-
-    def step(self) -> None:
-        self.n += 1
-        now = time.monotonic()
-        if self.enabled and (now - self.last > 0.2 or self.n == self.total):
-            self.last = now
-            rate = self.n / max(now - self.t0, 1e-9)
-            if self.total:
-                frac = min(self.n / self.total, 1.0)
-                bar = "#" * int(frac * 30)
-                sys.stderr.write(f"\r[{bar:<30}] {self.n}/{self.total} frames {rate:5.1f} fps")
-            else:
-                sys.stderr.write(f"\r{self.n} frames {rate:5.1f} fps")
-            sys.stderr.flush()
-
-    def done(self) -> None:
-        if self.enabled and self.n:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
-
-
 def convert_to_landmarks(input: str, output: str, mode: str = "video", fps: float | None = None,
                          progress: bool = True, threads: int | None = None, provider: str = "cpu",
                          smooth: bool = True) -> int:
     """Run pose inference over ``input`` (video, image, folder, camera:N) into a ``.landmarks.jsonl``.
 
-    Frames without a person are written with ``"world": null``. Returns the exit status (0 ok,
-    1 with one line on stderr for bad input or missing models).
+    What ``posebridge convert INPUT -o OUT.landmarks.jsonl`` does (``bridge.convert``), as a
+    function: frames without a person are written with ``"world": null``; the file appears
+    complete or not at all. ``progress``: the progress line (on a terminal only) and the final
+    line. Returns the exit status (0 ok, 1 with one line on stderr for bad input or missing models).
     """
-    from bridge.inference import sources
-    from bridge.inference.graph import PoseEstimator
-    from bridge.inference.models import ModelsUnavailable
-    from protocols.landmarks_file import LandmarkHeader, LandmarkJournal
+    from bridge.convert import infer_to_landmarks, open_inference
+    from bridge.errors import UserError
+    from bridge.progress import Progress
 
+    bar = Progress(enabled=progress)
     try:
-        frames = sources.open_frame_source(input, fps)
-    except FormatError as exc:
+        header, frames, total = open_inference(input, mode, fps, threads, provider, smooth)
+        bar.stage("inference", total=total, counting=True)
+        with contextlib.closing(frames):
+            return infer_to_landmarks(input, output, header, frames, bar, report=progress)
+    except (UserError, FormatError) as exc:
+        bar.clear()
         _err(str(exc))
         return 1
-    kind = sources.source_kind(input)
-    if mode == "video" and kind in ("image",):
-        mode = "image"  # one still: nothing to track
-    try:
-        est = PoseEstimator(mode=mode, threads=threads, provider=provider, smooth=smooth)
-    except (ModelsUnavailable, ValueError) as exc:
-        _err(str(exc))
-        return 1
-    header_fps = fps
-    if header_fps is None and kind == "video":
-        import cv2
-
-        cap = cv2.VideoCapture(input)
-        native = cap.get(cv2.CAP_PROP_FPS)
-        cap.release()
-        header_fps = float(native) if native and native > 0 else None
-    elif header_fps is None and kind == "folder":
-        header_fps = sources.DEFAULT_IMAGE_FPS
-    header = LandmarkHeader(fps=header_fps, source=Path(input).name if kind != "camera" else input,
-                            extra={"producer": f"posebridge BlazePose GHUM 3D full (onnxruntime), {mode} mode"})
-    bar = _Progress(sources.frame_count(input), progress)
-    n = tracked = 0
-    try:
-        with LandmarkJournal(output, header) as journal:
-            for t, img in frames:
-                frame = est.process(img, t)
-                journal.write(frame)
-                n += 1
-                tracked += frame.world is not None
-                bar.step()
-    except FormatError as exc:
-        bar.done()
-        _err(str(exc))
-        return 1
-    except KeyboardInterrupt:
-        bar.done()
-        _info(f"interrupted after {n} frames; {output} holds them")
-        return 0
-    finally:
-        est.close()
-    bar.done()
-    if progress:
-        _info(f"wrote {output}: {n} frames, a person in {tracked}")
-    return 0
 
 
 # --------------------------------------------------------------------------------------------------
