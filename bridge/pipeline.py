@@ -160,7 +160,9 @@ class PipelineConfig:
     max_wait_s: a camera/video frame that would wait longer than this for a busy inference stage
     is dropped at once (None: keep the newest frame waiting, pure latest-wins).
     stall_s: a live source silent this long counts as down. log_interval: telemetry line period
-    (0 = never)."""
+    (0 = never). give_up_s: a live source that has not delivered a single frame this long after
+    the start ends the run with an error (an explicit ``camera:N`` that does not exist); None:
+    retry for ever. Once it has delivered, a live source is always retried."""
 
     speed: float = 1.0
     loop: bool = False
@@ -173,6 +175,7 @@ class PipelineConfig:
     solve_backlog: int = 30
     max_wait_s: float | None = 0.005
     log_interval: float = 5.0
+    give_up_s: float | None = None
 
 
 class _RateLog:
@@ -215,11 +218,14 @@ def valid_landmarks(frame: Any) -> bool:
 
 @dataclass
 class PipelineResult:
-    """How a run ended: ``reason`` is "end" (source finished), "stopped" or "error"."""
+    """How a run ended: ``reason`` is "end" (source finished), "stopped" or "error".
+    ``source_failed``: the error is the source's (it could not be opened or never delivered),
+    a problem with the user's input rather than with posebridge."""
 
     reason: str
     error: str | None = None
     recorder_errors: list[str] = field(default_factory=list)
+    source_failed: bool = False
 
 
 class Pipeline:
@@ -257,6 +263,7 @@ class Pipeline:
         self._infer_ema: float | None = None
         self._last_input = self._t0
         self.error: str | None = None
+        self.source_failed = False
         self.ended = False
         self._closed = False
         self._disabled_recorders: dict[int, str] = {}
@@ -351,7 +358,7 @@ class Pipeline:
             self.stop_event.wait(wait)
         errors = self.close()
         reason = "error" if self.error else ("end" if self.ended else "stopped")
-        return PipelineResult(reason, self.error, errors)
+        return PipelineResult(reason, self.error, errors, self.source_failed)
 
     # ---- stages ----------------------------------------------------------------------------------
     def _wait_backoff(self, delay: float) -> bool:
@@ -380,15 +387,28 @@ class Pipeline:
         overshoot = 0.0       # learnt lateness of timed waits (seconds), for paced sources
         prev_raw: float | None = None   # the previous frame's own t, and the file's frame spacing
         raw_step: float | None = None
+        delivered = False     # a valid frame has arrived (then a live source is retried for ever)
+        problem = f"{src.name}: no frame yet"   # why a live source has not delivered, the latest reason
+        tries = 0
         try:
             while not stop.is_set():
+                if (cfg.give_up_s is not None and src.live and not delivered
+                        and time.perf_counter() - self._t0 >= cfg.give_up_s):
+                    self.error = (f"{problem} (gave up after {tries} "
+                                  f"{'try' if tries == 1 else 'tries'} in {cfg.give_up_s:g} s)")
+                    self.source_failed = True
+                    return
                 if not opened:
                     try:
                         src.open()
                     except Exception as exc:
                         if not src.live:
                             self.error = str(exc) or f"cannot open {src.name}"
+                            self.source_failed = True
                             return
+                        tries += 1
+                        msg = str(exc) or f"cannot open ({type(exc).__name__})"
+                        problem = msg if msg.startswith(src.name) else f"{src.name}: {msg}"
                         self._set_state("reconnecting")
                         tel.count("source_errors")
                         self._rate.warn("open", "%s unavailable (%s); retrying in %.1f s", src.name, exc, backoff)
@@ -415,6 +435,8 @@ class Pipeline:
                 except Exception as exc:
                     tel.count("source_errors")
                     if src.live:
+                        tries += 1
+                        problem = f"{src.name}: read failed ({exc})"
                         self._rate.warn("read", "%s failed (%s); reconnecting", src.name, exc)
                         self._close_source()
                         opened = False
@@ -428,6 +450,8 @@ class Pipeline:
                 r1 = time.perf_counter()
                 if item is None:
                     if src.live:
+                        tries += 1
+                        problem = f"{src.name}: opened but delivered no frame"
                         self._rate.warn("end", "%s stopped delivering frames; reconnecting", src.name)
                         self._close_source()
                         opened = False
@@ -455,6 +479,7 @@ class Pipeline:
                     tel.count("bad_frames")
                     bad_run += 1
                     self._rate.warn("bad", "%s: bad frame skipped", src.name)
+                    problem = f"{src.name}: delivered only bad frames"
                     if src.live and bad_run >= cfg.max_bad_in_row:
                         log.warning("%s: %d bad frames in a row; reconnecting", src.name, bad_run)
                         self._close_source()
@@ -463,6 +488,7 @@ class Pipeline:
                     continue
                 bad_run = 0
                 backoff = cfg.backoff_min
+                delivered = True
                 if src.live:
                     t = r1 - self._t0
                 else:

@@ -22,14 +22,15 @@ from pathlib import Path
 from bridge import config as cfgmod
 from bridge import sources as src
 from bridge.avatars import DEFAULT_AVATAR, avatar_file, resolve
-from bridge.errors import UserError
+from bridge.errors import USER_ERROR_EXIT, UserError, check_output
 from bridge.pipeline import FnOutput, Pipeline, PipelineConfig
-from bridge.recorders import make_recorders
+from bridge.recorders import kind_of, make_recorders
 from bridge.solving import build_solver
 from bridge.telemetry import Telemetry
 from core.solver import MAX_SMOOTHING_LAG, SolverConfig
 from protocols import FormatError
 from protocols.pose_file import PoseHeader
+from protocols.vmc import PROFILES as VMC_PROFILES
 
 log = logging.getLogger("posebridge.run")
 
@@ -41,11 +42,15 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
                                        "JSON landmark array (default: camera 0, else the bundled sample, looping)")
     a("--vmc", metavar="HOST:PORT", action="append", help="VMC/OSC target, repeatable (default 127.0.0.1:39539)")
     a("--no-vmc", action="store_true", default=None, help="no VMC output")
-    a("--vmc-profile", metavar="NAME", help="VMC receiver profile (bridge.vmc_sender; default \"default\")")
+    a("--vmc-profile", metavar="NAME", help=f"VMC receiver profile: {', '.join(VMC_PROFILES)} (default \"default\")")
     a("--ws", metavar="HOST:PORT", help="WebSocket stream and viewer address (default 127.0.0.1:8765)")
     a("--no-ws", action="store_true", default=None, help="no WebSocket stream or viewer")
     a("--record", metavar="PATH", action="append",
-      help="record to .landmarks.jsonl, .pose.jsonl, .vrma, .vrm or .bvh (repeatable)")
+      help="record to .landmarks.jsonl, .pose.jsonl, .vrma, .vrm or .bvh (repeatable; an existing file is "
+           "refused unless --overwrite or --append)")
+    a("--overwrite", action="store_true", default=None, help="replace --record files that exist")
+    a("--append", action="store_true", default=None,
+      help="add to --record journals (.landmarks.jsonl, .pose.jsonl) that exist; their time runs on")
     a("--avatar", metavar="FILE.vrm", help="the avatar to solve for and show (default: the bundled mannequin)")
     a("--mirror", action="store_true", default=None, help="the avatar mirrors the person")
     a("--smoothing", metavar="{live,off}",
@@ -63,7 +68,8 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     a("--allow-remote", action="store_true", default=None,
       help="allow a non-loopback --ws address (needs --token)")
     a("--token", help="token WebSocket clients must give as ?token=…")
-    a("--provider", help="onnxruntime execution provider for inference")
+    a("--provider", metavar="NAME", help=f"onnxruntime execution provider for inference: {PROVIDER_CHOICES} "
+                                         "(those the installed onnxruntime has; default cpu)")
     a("--threads", type=int, help="inference threads")
     a("--mode", choices=("video", "image"), help="inference mode: video (tracked, default) or image (every frame on its own)")
     a("--log-interval", type=float, metavar="S", help="seconds between telemetry log lines (default 5, 0 = off)")
@@ -75,8 +81,11 @@ def parse_endpoint(text: str, what: str, allow_zero: bool = False) -> tuple[str,
     host, sep, port = text.rpartition(":")
     if host.startswith("[") and host.endswith("]"):
         host = host[1:-1]
-    if not sep or not host or not port.isdigit() or not (0 if allow_zero else 1) <= int(port) < 65536:
+    if not sep or not host or not port.isdigit():
         raise UserError(f"{what} {text!r}: expected HOST:PORT, e.g. 127.0.0.1:39539")
+    low = 0 if allow_zero else 1
+    if not low <= int(port) <= 65535:
+        raise UserError(f"{what} {text!r}: port {int(port)} out of range ({low}–65535)")
     return host, int(port)
 
 
@@ -88,6 +97,13 @@ def _setup_logging() -> None:
         logger.addHandler(h)
     logger.setLevel(logging.INFO)
 
+
+#: ``--provider`` names (bridge.inference.runtime.PROVIDERS, written out here so that ``--help``
+#: does not load onnxruntime; tests/test_product_io.py checks the two agree).
+PROVIDER_CHOICES = "cpu, cuda, tensorrt, coreml, directml, openvino"
+
+#: An explicit ``--source camera:N`` that has not delivered a frame this long ends the run.
+CAMERA_GIVE_UP_S = 5.0
 
 #: ``run`` smooths once, in the solver: the estimator's own MediaPipe landmark filter would add its
 #: lag in front of the solver's filter (issue 11), so it is off here.
@@ -149,7 +165,8 @@ def choose_source(s: cfgmod.RunSettings):
     if src.is_landmark_file(spec):
         replay = src.LandmarkReplay(spec, s.fps)
         replay.load()
-        return replay, None, s.loop, (f"{spec} (landmark replay, {len(replay.frames)} frames at {replay.fps:g} fps"
+        rate = f"{len(replay.frames)} frames at {replay.fps:g} fps" if replay.fps else "1 frame"
+        return replay, None, s.loop, (f"{spec} (landmark replay, {rate}"
                                       f"{', looping' if s.loop else ''}{f', speed {s.speed:g}' if s.speed != 1 else ''})")
     if not Path(spec).exists():
         raise UserError(f"--source {spec}: no such file or folder")
@@ -181,9 +198,17 @@ def _open_vmc(targets: list[tuple[str, int]], skeleton, profile: str | None):
 
 def _open_ws(s: cfgmod.RunSettings, host: str, port: int, hello: dict, status):
     try:
-        from bridge.ws_server import WsServer
+        from bridge.ws_server import WsServer, is_loopback
     except ImportError as exc:
         raise UserError(f"the WebSocket stream is not available in this install ({exc}); use --no-ws") from None
+    # The server refuses these too; here the refusal can name the flags that lift it.
+    if not is_loopback(host):
+        if not s.allow_remote:
+            raise UserError(f"--ws {s.ws}: refusing an address other machines can reach; bind 127.0.0.1, "
+                            f"or give --allow-remote and --token SECRET to serve them")
+        if not s.token:
+            raise UserError(f"--ws {s.ws} with --allow-remote needs --token SECRET "
+                            f"(remote clients then open the viewer with ?token=SECRET)")
     viewer = avatar_file(s.avatar)
     try:
         server = WsServer(host, port, viewer, hello, status, allow_remote=s.allow_remote, token=s.token)
@@ -218,6 +243,12 @@ def run_main(args: argparse.Namespace) -> int:
         raise UserError(f"--fps must be > 0, not {s.fps:g}")
     if s.duration is not None and not s.duration > 0:
         raise UserError(f"--duration must be > 0, not {s.duration:g}")
+    if s.overwrite and s.append:
+        raise UserError("--overwrite replaces and --append adds to: give one of them")
+    for rec in s.record:
+        kind_of(rec)   # a name that cannot be recorded is refused first, whatever else is wrong with it
+        check_output(rec, "--record", {"--source": s.source, "--avatar": s.avatar, "--config": s.config},
+                     overwrite=s.overwrite, append=s.append)
     vmc_targets = [parse_endpoint(v, "--vmc") for v in s.vmc]   # checked even when --no-vmc
     if s.no_vmc:
         vmc_targets = []
@@ -228,12 +259,8 @@ def run_main(args: argparse.Namespace) -> int:
     label = "default" if s.avatar is None else Path(s.avatar).name
     source, estimator, loop, described = choose_source(s)
     bake_avatar = _load_bake_avatar(s, avatar)
-    for rec in s.record:
-        p = Path(rec)
-        if p.is_dir():
-            raise UserError(f"--record {rec}: is a folder, give a file name")
-        if Path(source.name).exists() and p.exists() and p.resolve() == Path(source.name).resolve():
-            raise UserError(f"--record {rec}: that is the source being replayed; record to another file")
+    for rec in s.record:   # the source chosen by default (the bundled sample) is an input too
+        check_output(rec, "--record", {"--source": source.name}, overwrite=s.overwrite, append=s.append)
     recorders: list = []
     telemetry = Telemetry()
     telemetry.set_info(smoothing=smoothing_report(solver_cfg))
@@ -260,9 +287,13 @@ def run_main(args: argparse.Namespace) -> int:
         # Recordings are opened (and existing files replaced) only once every output is up, so a
         # failed start never wipes an earlier recording.
         recorders = make_recorders(s.record, skeleton=skeleton, avatar=bake_avatar, avatar_label=label,
-                                   mirror=s.mirror, source=Path(source.name).name, fps=source.fps)
+                                   mirror=s.mirror, source=Path(source.name).name, fps=source.fps,
+                                   append=s.append)
+        # An explicit camera:N that never delivers ends the run; the default camera was probed.
+        give_up = CAMERA_GIVE_UP_S if s.source is not None and src.is_camera(s.source) else None
         pipe = Pipeline(source, solver, outputs, recorders, estimator, telemetry,
-                        PipelineConfig(speed=s.speed, loop=loop, out_fps=s.fps, log_interval=s.log_interval))
+                        PipelineConfig(speed=s.speed, loop=loop, out_fps=s.fps, log_interval=s.log_interval,
+                                       give_up_s=give_up))
         _banner(described, vmc_targets, ws, s)
         restore = _install_signals(pipe)
         try:
@@ -292,12 +323,14 @@ def run_main(args: argparse.Namespace) -> int:
                              "dropped_inference") and v), flush=True)
     for r in recorders:
         if r.path.exists():
-            print(f"posebridge: recorded {r.path}", flush=True)
+            print(f"posebridge: {'appended to' if r.appended else 'recorded'} {r.path}", flush=True)
     for line in result.recorder_errors:
         print(f"posebridge: error: {line}", file=sys.stderr)
     if result.error:
         print(f"posebridge: error: {result.error}", file=sys.stderr)
-        return 1
+        # A source that cannot be opened is the user's to fix (2, as every user error); a stage
+        # that failed is posebridge's (1).
+        return USER_ERROR_EXIT if result.source_failed else 1
     return 1 if result.recorder_errors else 0
 
 

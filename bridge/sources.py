@@ -59,12 +59,30 @@ def is_landmark_file(spec: str) -> bool:
     return spec.lower().endswith(LANDMARK_SUFFIXES)
 
 
+def fps_from_times(t: list[float]) -> float | None:
+    """Frames per second that timestamps ``t`` (seconds, non-decreasing) show: 1 / the median
+    interval between successive frames. The median, because a camera recording has gaps (the
+    camera away, frames a busy stage dropped) and jitter that a mean would take in. Repeated
+    times (a clock that stalled) are left out; None when fewer than two distinct times remain.
+    Rounded to 0.01 fps: files store t to the microsecond, which moves 1/30 s by 3e-5 relative
+    (30.0003 fps), a precision no rate needs."""
+    steps = [b - a for a, b in zip(t, t[1:]) if b > a]
+    if not steps:
+        return None
+    steps.sort()
+    mid = len(steps) // 2
+    median = steps[mid] if len(steps) % 2 else 0.5 * (steps[mid - 1] + steps[mid])
+    return round(1.0 / median, 2)
+
+
 class LandmarkReplay:
     """A landmark file (``*.landmarks.jsonl`` or a MediaPipe-style JSON array) replayed frame by frame.
 
     The file is read once, on the first ``open()`` (bad lines are logged and counted in
     ``report``); later ``open()`` calls rewind for ``--loop``. ``fps`` is the file's header rate,
-    or the ``fps`` given (required for JSON arrays, which carry no timing).
+    else the ``fps`` given (required for JSON arrays, which carry no timing), else the rate its
+    timestamps show (recordings of videos and cameras carry no header rate); None only for a
+    file of one frame.
     """
 
     kind = "landmarks"
@@ -89,7 +107,7 @@ class LandmarkReplay:
             if not frames:
                 raise FormatError(f"{self.path}: no frames to replay")
             self.frames = frames
-            self.fps = header.fps or self._fps_arg
+            self.fps = header.fps or self._fps_arg or fps_from_times([f.t for f in frames])
         return self.frames
 
     @property
