@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import io
 import os
+import select
 import signal
 import socket
 import subprocess
@@ -175,7 +176,7 @@ def test_monitor_counts_posebridge_sender_on_loopback():
     assert avg["bones"] == pytest.approx(avg["frames"] * bones)
     assert avg["frames"] == pytest.approx(sent_fps, rel=0.2)
     line = status_line(t, avg, mon.address, 1.0)
-    assert f"from {me};" in line and f"30 frames" in line and f"bones {bones} " in line
+    assert f"from {me};" in line and "30 frames" in line and f"bones {bones} " in line
 
 
 def test_monitor_shows_blend_shapes_of_a_vseeface_like_sender():
@@ -215,7 +216,7 @@ def test_monitor_main_ends_with_one_summary_line(tty, monkeypatch):
     assert monitor_main(args, out) == 0
     text = out.getvalue()
     last = text.rstrip("\n").splitlines()[-1]
-    assert last.startswith(f"posebridge vmc monitor: ") and f"on 127.0.0.1:{port}: no datagrams" in last
+    assert last.startswith("posebridge vmc monitor: ") and f"on 127.0.0.1:{port}: no datagrams" in last
     assert ("\x1b[" in text) == tty                   # the live view redraws only on a terminal
     if not tty:
         assert text.count("\n") == 1
@@ -252,7 +253,9 @@ def test_ctrl_c_on_a_terminal_stops_with_a_summary_and_0():
     try:
         deadline = time.monotonic() + 60
         while b"waiting for datagrams" not in out and time.monotonic() < deadline:   # the view is up
-            out += os.read(master, 65536)
+            if select.select([master], [], [], 1.0)[0]:
+                out += os.read(master, 65536)
+        assert b"waiting for datagrams" in out, out
         p.send_signal(signal.SIGINT)
         assert p.wait(30) == 0
         while True:
@@ -268,4 +271,4 @@ def test_ctrl_c_on_a_terminal_stops_with_a_summary_and_0():
             p.kill()
         os.close(master)
     text = out.decode()
-    assert "Traceback" not in text and f"posebridge vmc monitor: " in text and "no datagrams" in text
+    assert "Traceback" not in text and "posebridge vmc monitor: " in text and "no datagrams" in text
