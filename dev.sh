@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# posebridge's two entry points for a fresh machine with Python 3.11+:
+# posebridge's entry points for a fresh machine with Python 3.11+:
 #   ./dev.sh run  [posebridge run flags]   set up, then run the bridge (no camera: replays the sample)
 #   ./dev.sh test [pytest args]            set up (incl. test tools), then run the test suite
+#   ./dev.sh vendor                        after changing package-lock.json: copy the viewer's modules
 set -euo pipefail
 cd "$(dirname "$0")"
 PYTHON=${PYTHON:-python3}
@@ -28,6 +29,30 @@ setup_node() {
       touch node_modules
     fi
   fi
+}
+
+# The files the viewer's import map loads (bridge/viewer/index.html), as paths under node_modules.
+# They are committed under bridge/viewer/vendor (with each package's LICENSE and package.json, which
+# names its version) and ship as package data, so an installed posebridge needs no Node.js;
+# tests/test_install.py checks that they are byte-identical to what `npm ci` installs from the lock.
+VENDOR_FILES=(
+  three/LICENSE three/package.json
+  three/build/three.module.js three/build/three.core.js
+  three/examples/jsm/loaders/GLTFLoader.js
+  three/examples/jsm/utils/BufferGeometryUtils.js three/examples/jsm/utils/SkeletonUtils.js
+  @pixiv/three-vrm/LICENSE @pixiv/three-vrm/package.json
+  @pixiv/three-vrm/lib/three-vrm.module.js
+)
+
+vendor() {
+  local dest=bridge/viewer/vendor f
+  rm -rf "$dest/three" "$dest/@pixiv"  # a file the list no longer names goes too
+  for f in "${VENDOR_FILES[@]}"; do
+    mkdir -p "$dest/$(dirname "$f")"
+    cp "node_modules/$f" "$dest/$f"
+  done
+  # -f: .gitignore's build/ also matches three/build.
+  echo "dev.sh: copied ${#VENDOR_FILES[@]} files from node_modules into $dest (commit them: git add -f $dest)"
 }
 
 setup_system_test_tools() {
@@ -62,8 +87,12 @@ case "$cmd" in
     .venv/bin/python -c "import numpy as np; from core.skeleton import default_skeleton; from core.solver import Solver; Solver(default_skeleton()).solve_rows(np.zeros(1), np.zeros((1, 33, 5)))"
     exec .venv/bin/python -m pytest "$@"
     ;;
+  vendor)
+    setup_node
+    vendor
+    ;;
   *)
-    echo "usage: ./dev.sh run [posebridge run flags] | ./dev.sh test [pytest args]" >&2
+    echo "usage: ./dev.sh run [posebridge run flags] | ./dev.sh test [pytest args] | ./dev.sh vendor" >&2
     exit 2
     ;;
 esac

@@ -5,7 +5,8 @@ Routes (GET only):
 - ``/ws``          the pose stream: ``hello`` then ``pose`` messages (protocols.ws_messages)
 - ``/``            the viewer page (bridge/viewer/index.html)
 - ``/viewer/NAME`` the viewer's own files (bridge/viewer, no sub-folders)
-- ``/vendor/…``    the few three / three-vrm module files the page imports, from node_modules
+- ``/vendor/…``    the three / three-vrm module files the page imports (bridge/viewer/vendor: copied
+                   from npm's lock into the package, so an installed posebridge needs no Node.js)
 - ``/avatar.vrm``  the avatar file, or 404 when there is none
 - ``/status``      JSON: the ``status`` callable's object + ``"ws"`` (clients, frames, drops) and
                    ``"viewer"`` (whether an avatar is served)
@@ -44,19 +45,11 @@ from protocols import ws_messages
 log = logging.getLogger("posebridge.ws")
 
 VIEWER_DIR = Path(__file__).with_name("viewer")
-#: Where ``npm ci`` puts three and @pixiv/three-vrm (the repository root's package.json); a
-#: ``bridge/viewer/vendor`` folder of the same layout wins when present (a packaged install).
-NODE_MODULES = Path(__file__).resolve().parents[1] / "node_modules"
-
-#: URL path under /vendor/ → path under node_modules: everything the viewer's import map names.
-VENDOR_FILES = (
-    "three/build/three.module.js",
-    "three/build/three.core.js",
-    "three/examples/jsm/loaders/GLTFLoader.js",
-    "three/examples/jsm/utils/BufferGeometryUtils.js",
-    "three/examples/jsm/utils/SkeletonUtils.js",
-    "@pixiv/three-vrm/lib/three-vrm.module.js",
-)
+#: three and @pixiv/three-vrm's module files in node_modules' layout (``./dev.sh vendor`` copies
+#: them from the npm lock; they ship as package data): ``/vendor/P`` serves ``VENDOR_DIR / P``.
+VENDOR_DIR = VIEWER_DIR / "vendor"
+#: The module every page load needs first: without it the install is broken.
+VENDOR_ENTRY = "three/build/three.module.js"
 
 _TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
           ".css": "text/css; charset=utf-8", ".json": "application/json", ".vrm": "model/gltf-binary"}
@@ -178,14 +171,15 @@ class WsServer:
                     table[f"/viewer/{p.name}"] = p
         if (VIEWER_DIR / "index.html").is_file():
             table["/"] = table["/index.html"] = VIEWER_DIR / "index.html"
-        vendored = VIEWER_DIR / "vendor"
-        root = vendored if (vendored / VENDOR_FILES[0]).is_file() else NODE_MODULES
-        for rel in VENDOR_FILES:
-            if (root / rel).is_file():
-                table[f"/vendor/{rel}"] = root / rel
-        if "/vendor/" + VENDOR_FILES[0] not in table:
-            log.warning("viewer: %s lacks three and @pixiv/three-vrm (run `npm ci` in the repository); "
-                        "the page will not load", root)
+        # The table is built once, from what is there: requests are looked up in it, never joined
+        # onto the folder.
+        if VENDOR_DIR.is_dir():
+            for p in sorted(VENDOR_DIR.rglob("*.js")):
+                if p.is_file():
+                    table["/vendor/" + p.relative_to(VENDOR_DIR).as_posix()] = p
+        if "/vendor/" + VENDOR_ENTRY not in table:
+            log.warning("viewer: %s lacks %s (a broken install or checkout); the page will not load",
+                        VENDOR_DIR, VENDOR_ENTRY)
         return table
 
     # -- lifecycle --------------------------------------------------------------------------

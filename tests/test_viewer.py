@@ -1,6 +1,6 @@
 """The built-in viewer in a real headless Chromium: loads, connects, and visibly moves the avatar.
 
-Setup: ``apt-get install -y chromium`` and ``npm ci`` (three, @pixiv/three-vrm in node_modules);
+Setup: ``apt-get install -y chromium`` (three and @pixiv/three-vrm are vendored in bridge/viewer/vendor);
 the Python ``playwright`` package drives /usr/bin/chromium (never ``playwright install``).
 
 The pose that raises an arm is written from the frame's definition (VRM1 normalized: +X is the
@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from bridge.avatars import DEFAULT_AVATAR
-from bridge.ws_server import NODE_MODULES, WsServer
+from bridge.ws_server import WsServer
 from core import quat
 from core.pose import Pose
 from protocols.pose_file import PoseHeader
@@ -40,8 +40,6 @@ VIEW = {"width": 640, "height": 480}
 playwright_api = pytest.importorskip("playwright.sync_api")
 if not Path(CHROMIUM).exists() or shutil.which("chromium") is None:
     pytest.skip("Debian chromium missing: apt-get install -y chromium", allow_module_level=True)
-if not (NODE_MODULES / "@pixiv" / "three-vrm").is_dir():
-    pytest.skip("node_modules missing: run `npm ci` in the repository", allow_module_level=True)
 
 
 @pytest.fixture(scope="module")
