@@ -16,7 +16,13 @@ setup_python() {
   local stamp=.venv/.posebridge-installed want
   want=$(cksum pyproject.toml)
   if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
-    .venv/bin/python -m pip install -q -e '.[test]' 2> >(grep -v -e 'BuildBackendWarning' -e '^ ' -e '^!!' -e '^\*' >&2 || true)
+    # opencv-contrib-python-headless replaced opencv-python-headless; both own cv2/, so the old one
+    # goes first (removing it after the new one would delete the new one's files).
+    if .venv/bin/python -m pip show -q opencv-python-headless >/dev/null 2>&1; then
+      .venv/bin/python -m pip uninstall -q -y opencv-python-headless
+    fi
+    # convert: tflite and onnx, which `posebridge models install` needs (a plain install has neither).
+    .venv/bin/python -m pip install -q -e '.[test,convert]' 2> >(grep -v -e 'BuildBackendWarning' -e '^ ' -e '^!!' -e '^\*' >&2 || true)
     echo "$want" > "$stamp"
   fi
 }

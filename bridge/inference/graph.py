@@ -61,10 +61,9 @@ class PoseEstimator:
             raise ValueError(f"mode must be 'video' or 'image', not {mode!r}")
         self.mode = mode
         self.smooth = smooth and mode == "video"
-        paths = ensure_models()
+        paths = ensure_models()  # never downloads: a missing model is one line naming `posebridge models install`
         self.detector = det_mod.PoseDetector(make_session(paths["pose_detection"], provider, threads))
-        self.landmarker = PoseLandmarker(make_session(paths["pose_landmark_full"], provider, threads,
-                                                      outputs=PoseLandmarker.FETCH))
+        self.landmarker = PoseLandmarker(make_session(paths["pose_landmark_full"], provider, threads))
         self._rect: roi_mod.Rect | None = None
         self._vis = VisibilitySmoother(0.1)
         self._image = ImageLandmarkSmoother(0.05, 80.0, 1.0)

@@ -1,18 +1,29 @@
 """Model set-up: the BlazePose GHUM 3D weights from the ``mediapipe==0.10.21`` wheel, converted to ONNX.
 
 ``install_models()`` downloads the wheel with pip (download only, never installed), extracts the two
-``.tflite`` files, checks their sha256, converts them with :mod:`bridge.inference.tflite2onnx`, checks
-the ONNX outputs against ``reference_outputs.npz`` (recorded from the TFLite runtime) and caches the
-result. ``ensure_models()`` returns the cached paths, installing on first need.
+``.tflite`` files, checks their sha256, converts them with :mod:`bridge.inference.tflite2onnx`, drops
+the outputs posebridge never reads (the landmark model's segmentation map), checks the ONNX outputs
+against ``reference_outputs.npz`` (recorded from the TFLite runtime) and caches the result. The
+converter needs ``tflite`` and ``onnx`` (the ``posebridge[convert]`` extra); without them it installs
+them into a temporary folder for that one run, and says so.
+
+``ensure_models()`` returns the cached paths and never installs (no network from a constructor): a
+missing model is a ModelsUnavailable whose one line names ``posebridge models install``. Loading
+needs only onnxruntime.
 
 Cache: ``$POSEBRIDGE_CACHE/models``, else ``$XDG_CACHE_HOME/posebridge/models``, else
 ``~/.cache/posebridge/models``.
 
-Run ``python -m bridge.inference.models`` (or ``posebridge models install``) to install.
+``posebridge models install`` (``python -m bridge.inference.models install``) installs; see
+:func:`main`.
 """
 from __future__ import annotations
 
+import argparse
+import contextlib
 import hashlib
+import importlib
+import importlib.util
 import json
 import os
 import subprocess
@@ -21,13 +32,18 @@ import tempfile
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable, Iterator
 
 import numpy as np
 
 WHEEL_SPEC = "mediapipe==0.10.21"
 WHEEL_PLATFORM = "manylinux_2_28_x86_64"
 WHEEL_PYTHON = "3.11"
-CONVERTER_VERSION = 1  # bump when tflite2onnx output changes: cached ONNX files are then rebuilt
+# Bump when the installed ONNX files change (converter or pruning): cached ones are then rebuilt.
+# 2: the landmark model holds only the outputs PoseLandmarker fetches.
+CONVERTER_VERSION = 2
+#: What the converter imports: the ``convert`` extra in pyproject.toml.
+CONVERTER_PACKAGES = ("tflite>=2.10", "onnx>=1.15")
 
 
 @dataclass(frozen=True)
@@ -37,6 +53,7 @@ class ModelSpec:
     size: int
     sha256: str
     input_range: tuple[float, float]
+    keep_outputs: tuple[str, ...] | None = None  # graph outputs installed (None: all)
 
 
 MODELS: dict[str, ModelSpec] = {
@@ -45,7 +62,10 @@ MODELS: dict[str, ModelSpec] = {
         "9ba9dd3d42efaaba86b4ff0122b06f29c4122e756b329d89dca1e297fd8f866c", (-1.0, 1.0)),
     "pose_landmark_full": ModelSpec(
         "pose_landmark_full", "mediapipe/modules/pose_landmark/pose_landmark_full.tflite", 6440512,
-        "e9a5c5cb17f736fafd4c2ec1da3b3d331d6edbe8a0d32395855aeb2cdfd64b9f", (0.0, 1.0)),
+        "e9a5c5cb17f736fafd4c2ec1da3b3d331d6edbe8a0d32395855aeb2cdfd64b9f", (0.0, 1.0),
+        # PoseLandmarker.FETCH: onnxruntime runs every node an output needs, fetched or not, so the
+        # segmentation decoder (Identity_2, a 256×256 map posebridge never reads) is cut out.
+        ("Identity", "Identity_1", "Identity_3", "Identity_4")),
 }
 
 REFERENCE_FILE = Path(__file__).with_name("reference_outputs.npz")
@@ -186,11 +206,48 @@ def verify(paths: dict[str, Path]) -> dict[str, float]:
     return errors
 
 
-def install_models(directory: Path | None = None, wheel: Path | None = None, force: bool = False,
-                   log=None) -> dict[str, Path]:
-    """Download (or take ``wheel``), extract, check, convert, verify and cache the models."""
-    from bridge.inference import tflite2onnx
+@contextlib.contextmanager
+def _converter_packages(log: Callable[[str], None] | None) -> Iterator[None]:
+    """Make ``tflite`` and ``onnx`` importable for one conversion.
 
+    Installed ones (``posebridge[convert]``) are used as they are. Otherwise pip installs them into a
+    temporary folder put first on ``sys.path`` for the conversion and deleted afterwards: a run-time
+    install of posebridge never carries them. Packages already imported (numpy) stay the installed
+    ones.
+    """
+    missing = [m for m in ("tflite", "onnx") if importlib.util.find_spec(m) is None]
+    if not missing:
+        yield
+        return
+    with tempfile.TemporaryDirectory(prefix="posebridge-convert-") as tmp:
+        if log:
+            log(f"the model converter needs {' and '.join(missing)}, not installed: installing "
+                f"{' and '.join(CONVERTER_PACKAGES)} from PyPI into a temporary folder for this run "
+                f"(`pip install 'posebridge[convert]'` keeps them) ...")
+        cmd = [sys.executable, "-m", "pip", "install", "--quiet", "--target", tmp, "--no-input",
+               "--disable-pip-version-check", "--timeout", "30", "--retries", "2", *CONVERTER_PACKAGES]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0:
+            tail = (proc.stderr or proc.stdout).strip().splitlines()
+            why = tail[-1] if tail else f"pip exited {proc.returncode}"
+            raise ModelsUnavailable(
+                f"cannot install the model converter's packages {', '.join(CONVERTER_PACKAGES)} ({why}); "
+                f"install them with `pip install 'posebridge[convert]'`, then run `posebridge models install`")
+        sys.path.insert(0, tmp)
+        importlib.invalidate_caches()
+        try:
+            yield
+        finally:
+            sys.path.remove(tmp)
+
+
+def install_models(directory: Path | None = None, wheel: Path | None = None, force: bool = False,
+                   log: Callable[[str], None] | None = None) -> dict[str, Path]:
+    """Download (or take ``wheel``), extract, check, convert, prune, verify and cache the models.
+
+    ``log``: called with one line per step (what is being downloaded, installed or converted).
+    Raises ModelsUnavailable (one line) when a step cannot be done.
+    """
     d = directory or cache_dir()
     if not force and _manifest_ok(d):
         if log:
@@ -208,17 +265,22 @@ def install_models(directory: Path | None = None, wheel: Path | None = None, for
         (d / "tflite" / f"{k}.tflite").write_bytes(data)
     staged = {}
     manifest = {"converter_version": CONVERTER_VERSION, "source": WHEEL_SPEC, "models": {}}
-    for k, data in blobs.items():
-        if log:
-            log(f"converting {MODELS[k].wheel_path.rsplit('/', 1)[-1]} to ONNX ...")
-        m = tflite2onnx.convert(data, k)
-        blob = m.SerializeToString()
-        tmp_path = d / f".{k}.{os.getpid()}.onnx.tmp"
-        tmp_path.write_bytes(blob)
-        staged[k] = tmp_path
-        manifest["models"][k] = {"tflite_sha256": MODELS[k].sha256, "onnx_sha256": _sha256(blob),
-                                 "onnx_size": len(blob)}
-    errors = verify(staged)
+    with _converter_packages(log):
+        from bridge.inference import tflite2onnx
+
+        for k, data in blobs.items():
+            if log:
+                log(f"converting {MODELS[k].wheel_path.rsplit('/', 1)[-1]} to ONNX ...")
+            m = tflite2onnx.convert(data, k)
+            if MODELS[k].keep_outputs is not None:
+                tflite2onnx.prune_outputs(m, list(MODELS[k].keep_outputs))
+            blob = m.SerializeToString()
+            tmp_path = d / f".{k}.{os.getpid()}.onnx.tmp"
+            tmp_path.write_bytes(blob)
+            staged[k] = tmp_path
+            manifest["models"][k] = {"tflite_sha256": MODELS[k].sha256, "onnx_sha256": _sha256(blob),
+                                     "onnx_size": len(blob), "outputs": [o.name for o in m.graph.output]}
+    errors = verify(staged)  # the outputs kept, against the TFLite runtime's
     if log:
         worst = max(errors, key=errors.get)
         log(f"verified {len(errors)} outputs against the TFLite reference outputs "
@@ -232,17 +294,47 @@ def install_models(directory: Path | None = None, wheel: Path | None = None, for
 
 
 def ensure_models(directory: Path | None = None) -> dict[str, Path]:
-    """Paths of the ONNX models, installing them on first need (which needs PyPI)."""
+    """Paths of the installed ONNX models. Never installs (no network here): raises
+    ModelsUnavailable, one line naming ``posebridge models install``, when they are missing."""
     d = directory or cache_dir()
     if _manifest_ok(d):
         return model_paths(d)
-    return install_models(d, log=lambda s: print(f"posebridge: {s}", file=sys.stderr))
+    if (d / "manifest.json").is_file():
+        raise ModelsUnavailable(f"the BlazePose models in {d} are from another posebridge version; run "
+                                f"`posebridge models install` (it rebuilds them, offline when it can)")
+    raise ModelsUnavailable(f"the BlazePose models are not installed (in {d}); run `posebridge models install` "
+                            f"once (it downloads about 36 MB from PyPI)")
+
+
+def _info(msg: str) -> None:
+    print(f"posebridge: {msg}", file=sys.stderr)
 
 
 def main(argv: list[str] | None = None) -> int:
-    from bridge.inference.cli import models_install_main
-
-    return models_install_main(sys.argv[1:] if argv is None else argv)
+    """``posebridge models install [--wheel FILE] [--force] [--dir DIR]``: 0 when installed; 2 with one
+    line on stderr when it cannot be (argparse's usage errors exit 2 too)."""
+    ap = argparse.ArgumentParser(
+        prog="posebridge models",
+        description=f"The BlazePose models posebridge runs (pose_detection, pose_landmark_full), taken "
+                    f"from the {WHEEL_SPEC} wheel on PyPI, converted to ONNX once and cached in "
+                    f"{cache_dir()} ($POSEBRIDGE_CACHE or $XDG_CACHE_HOME move it).")
+    sub = ap.add_subparsers(dest="action", metavar="{install}", required=True)
+    ins = sub.add_parser(
+        "install", help="download, convert, verify and cache the models (once; needs PyPI)",
+        description=f"Download the {WHEEL_SPEC} wheel from PyPI (download only, about 36 MB), take its "
+                    f"two pose models, convert them to ONNX, check them against the TFLite runtime's "
+                    f"outputs and cache them. The converter needs tflite and onnx (posebridge[convert]); "
+                    f"without them they are installed into a temporary folder for this run.")
+    ins.add_argument("--wheel", type=Path, metavar="FILE.whl", help="use this already-downloaded mediapipe 0.10.21 wheel (offline)")
+    ins.add_argument("--force", action="store_true", help="rebuild even if the cache looks complete")
+    ins.add_argument("--dir", type=Path, help=f"cache directory (default {cache_dir()})")
+    args = ap.parse_args(sys.argv[1:] if argv is None else argv)
+    try:
+        install_models(args.dir, wheel=args.wheel, force=args.force, log=_info)
+    except ModelsUnavailable as exc:
+        print(f"posebridge: error: {exc}", file=sys.stderr)
+        return 2
+    return 0
 
 
 if __name__ == "__main__":

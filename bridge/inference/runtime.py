@@ -3,7 +3,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import onnx
 import onnxruntime as ort
 
 #: ``--provider`` names → onnxruntime execution providers.
@@ -23,41 +22,12 @@ def available_providers() -> list[str]:
     return [k for k, v in PROVIDERS.items() if v in have]
 
 
-def prune_outputs(model: onnx.ModelProto, keep: list[str]) -> onnx.ModelProto:
-    """Drop graph outputs not in ``keep`` and every node/initializer only they needed.
-
-    onnxruntime runs the whole graph whatever is fetched; the landmark model's segmentation decoder
-    (a 256×256 map nobody here reads) is worth skipping.
-    """
-    g = model.graph
-    missing = set(keep) - {o.name for o in g.output}
-    if missing:
-        raise ValueError(f"model has no outputs {sorted(missing)}")
-    needed = set(keep)
-    live = []
-    for node in reversed(g.node):
-        if any(o in needed for o in node.output):
-            live.append(node)
-            needed.update(i for i in node.input if i)
-    live.reverse()
-    outputs = [o for o in g.output if o.name in keep]
-    inits = [t for t in g.initializer if t.name in needed]
-    del g.node[:]
-    g.node.extend(live)
-    del g.output[:]
-    g.output.extend(outputs)
-    del g.initializer[:]
-    g.initializer.extend(inits)
-    return model
-
-
-def make_session(path: str | Path, provider: str = "cpu", threads: int | None = None,
-                 outputs: list[str] | None = None) -> ort.InferenceSession:
+def make_session(path: str | Path, provider: str = "cpu", threads: int | None = None) -> ort.InferenceSession:
     """An InferenceSession for ``path`` on ``provider`` (CPU kept as the fallback for unsupported nodes).
 
-    ``outputs``: keep only these graph outputs (see :func:`prune_outputs`). Spinning is off: the
-    detector and landmark sessions share the cores and spinning threads of one starve the other
-    (measured on 2 cores).
+    The installed models hold only the outputs posebridge reads (``models.install_models`` prunes
+    them once), so loading needs no ``onnx``. Spinning is off: the detector and landmark sessions
+    share the cores and spinning threads of one starve the other (measured on 2 cores).
     """
     key = provider.lower()
     if key not in PROVIDERS:
@@ -75,7 +45,4 @@ def make_session(path: str | Path, provider: str = "cpu", threads: int | None = 
     if threads:
         so.intra_op_num_threads = int(threads)
     providers = [PROVIDERS[key]] + (["CPUExecutionProvider"] if key != "cpu" else [])
-    if outputs is None:
-        return ort.InferenceSession(str(path), so, providers=providers)
-    model = prune_outputs(onnx.load(str(path)), outputs)
-    return ort.InferenceSession(model.SerializeToString(), so, providers=providers)
+    return ort.InferenceSession(str(path), so, providers=providers)

@@ -510,3 +510,31 @@ def convert_file(src: str | Path, dst: str | Path) -> None:
     """Convert ``src`` (.tflite) and write ``dst`` (.onnx)."""
     m = convert(Path(src).read_bytes(), Path(src).stem)
     onnx.save(m, str(dst))
+
+
+def prune_outputs(model: onnx.ModelProto, keep: list[str]) -> onnx.ModelProto:
+    """Drop graph outputs not in ``keep`` and every node/initializer only they needed (in place).
+
+    onnxruntime runs the whole graph whatever is fetched; the landmark model's segmentation decoder
+    (a 256×256 map nobody here reads) is worth skipping. Done once, when the models are installed.
+    """
+    g = model.graph
+    missing = set(keep) - {o.name for o in g.output}
+    if missing:
+        raise ValueError(f"model has no outputs {sorted(missing)}")
+    needed = set(keep)
+    live = []
+    for node in reversed(g.node):
+        if any(o in needed for o in node.output):
+            live.append(node)
+            needed.update(i for i in node.input if i)
+    live.reverse()
+    outputs = [o for o in g.output if o.name in keep]
+    inits = [t for t in g.initializer if t.name in needed]
+    del g.node[:]
+    g.node.extend(live)
+    del g.output[:]
+    g.output.extend(outputs)
+    del g.initializer[:]
+    g.initializer.extend(inits)
+    return model
