@@ -4,7 +4,8 @@ Runs the real pipeline in-process (``bridge.pipeline.Pipeline`` with the real so
 ``VmcSender`` to a loopback UDP port and a real ``WsServer``), on
 
 1. the bundled sample recording replayed at its own 30 fps, always;
-2. ``shared/data/footage/pose_squats.mp4`` through pose inference, when inference is installed.
+2. a video through pose inference, when the models are installed: by default
+   ``recordings/pose_squats.mp4``, the real squats clip that ships with posebridge (recordings/NOTICE).
    The clip is a 5 fps video, so it is played at ``--video-fps`` (30) — speed 6 — to load the
    pipeline like a 30 fps camera; it loops for the run's length.
 
@@ -31,13 +32,13 @@ from pathlib import Path
 
 import numpy as np
 
+from bridge.bench_inference import DEFAULT_VIDEO
+from bridge.errors import UserError
 from bridge.pipeline import FnOutput, Pipeline, PipelineConfig
 from bridge.sources import SAMPLE_RECORDING, ImageSource, LandmarkReplay, SourceUnavailable, load_estimator
 from bridge.telemetry import Telemetry
 from core.skeleton import default_skeleton
 from core.solver import Solver, SolverConfig
-
-FOOTAGE = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "footage" / "pose_squats.mp4"
 
 TARGET_REPLAY_MS = 2.0
 TARGET_INFERENCE_MS = 35.0
@@ -202,15 +203,26 @@ def _print(name: str, r: dict, target: float | None) -> None:
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="posebridge bench pipeline", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--seconds", type=float, default=10.0, help="length of each run (default 10)")
-    ap.add_argument("--video", default=str(FOOTAGE), help="video for the inference run (default the shared squats clip)")
-    ap.add_argument("--video-fps", type=float, default=30.0, help="rate the video is played at (default 30)")
-    ap.add_argument("--no-video", action="store_true", help="skip the inference run")
-    ap.add_argument("--soak", type=float, metavar="SECONDS", help="memory soak: replay this long with WS clients")
-    ap.add_argument("--clients", type=int, default=5, help="WebSocket clients during --soak (default 5)")
-    ap.add_argument("--json", action="store_true", help="print one JSON object instead")
+    ap = argparse.ArgumentParser(prog="posebridge bench pipeline",
+                                 description="Capture→send latency and CPU use of the live pipeline (real solver, "
+                                             "VMC to a loopback port, WebSocket server): the bundled sample "
+                                             "replayed, then a video through pose inference.")
+    ap.add_argument("--seconds", type=float, default=10.0, metavar="S", help="length of each run, seconds (default 10)")
+    ap.add_argument("--video", default=str(DEFAULT_VIDEO),
+                    help="video for the inference run, looped (default: the bundled %(default)s)")
+    ap.add_argument("--video-fps", type=float, default=30.0, metavar="FPS",
+                    help="rate the video is played at, like a camera at that rate (default 30)")
+    ap.add_argument("--no-video", action="store_true", help="skip the inference run (the replay run only)")
+    ap.add_argument("--soak", type=float, metavar="SECONDS",
+                    help="instead: a memory soak, the sample replayed this long with WebSocket clients and a "
+                         "pose journal (default: no soak)")
+    ap.add_argument("--clients", type=int, default=5, metavar="N", help="WebSocket clients during --soak (default 5)")
+    ap.add_argument("--json", action="store_true", help="print one JSON object instead of the report")
     a = ap.parse_args(argv)
+    if a.seconds <= 0 or a.video_fps <= 0 or (a.soak is not None and a.soak <= 0) or a.clients < 0:
+        raise UserError("--seconds, --video-fps and --soak must be > 0, --clients ≥ 0")
+    if not a.no_video and not a.soak and not Path(a.video).is_file():
+        raise UserError(f"{a.video}: no such file (give --video PATH, or --no-video)")
     results: dict = {}
     if a.soak:
         r = _soak(a.soak, a.clients)
@@ -230,8 +242,6 @@ def main(argv: list[str]) -> int:
         _print("replay (bundled sample, 30 fps, VMC + WebSocket)", r, TARGET_REPLAY_MS)
     if not a.no_video:
         try:
-            if not Path(a.video).exists():
-                raise SourceUnavailable(f"{a.video} not found")
             est = load_estimator(None, None, None, smooth=False)   # as in `run`: the solver filters
             src = ImageSource(a.video)
             src.open()
@@ -249,7 +259,8 @@ def main(argv: list[str]) -> int:
             r["video"] = {"path": a.video, "native_fps": native, "played_fps": a.video_fps, "speed": speed}
             results["inference"] = r
             if not a.json:
-                _print(f"video + inference ({Path(a.video).name}, {native:g} fps played at {a.video_fps:g} fps)",
+                native_txt = f"{native:g} fps" if native else "unknown fps"
+                _print(f"video + inference ({Path(a.video).name}, {native_txt} played at {a.video_fps:g} fps)",
                        r, TARGET_INFERENCE_MS)
         except SourceUnavailable as exc:
             results["inference"] = {"skipped": str(exc)}

@@ -1,4 +1,4 @@
-"""Rebuild ``recordings/sample.landmarks.jsonl`` from the shared MediaPipe oracle (see NOTICE).
+"""Rebuild ``recordings/sample.landmarks.jsonl`` from MediaPipe's own output (see NOTICE).
 
 The oracle is MediaPipe's own PoseLandmarker output on ``pose_squats.mp4``, a 5 fps video. We keep
 one full squat (oracle frames 0–24, standing → squat → standing) and resample it to 30 fps by
@@ -20,7 +20,7 @@ from core.landmarks import LandmarkFrame
 from protocols.landmarks_file import LandmarkHeader, LandmarkJournal, read_landmark_file
 
 HERE = Path(__file__).resolve().parent
-ORACLE = HERE.parents[1] / "shared" / "data" / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"
+ORACLE = HERE.parent / "tests" / "fixtures" / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"
 FIRST, LAST = 0, 25   # interpolate over [frame 0, frame 25), frame 25 itself excluded
 OUT_FPS = 30.0
 

@@ -1,4 +1,4 @@
-"""Shared by the recording tests (VRMA, baked VRM, BVH, mannequin): shared data paths, synthetic
+"""Shared by the recording tests (VRMA, baked VRM, BVH, mannequin): fixture paths, synthetic
 poses and the Node harness in tests/js (three-vrm, three-vrm-animation, the Khronos validator)."""
 from __future__ import annotations
 
@@ -13,8 +13,8 @@ import pytest
 from core import quat
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared" / "data"
-AVATARS = SHARED / "avatars"
+FIXTURES = ROOT / "tests" / "fixtures"
+AVATARS = FIXTURES / "avatars"
 VRM1_AVATAR = AVATARS / "addon_debug_robot_vrm1.vrm"
 VRM0_AVATAR = AVATARS / "univrm_EmissionMigration_v0.107.0.vrm"
 VRM0_MINIMAL = AVATARS / "addon_minimal_vrm0.vrm"

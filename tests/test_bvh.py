@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from anim_helpers import SHARED, VRM1_AVATAR
+from anim_helpers import FIXTURES, VRM1_AVATAR
 from bridge.bench_recording import synthetic_poses
 from core import quat
 from core.skeleton import default_skeleton, forward_kinematics
@@ -17,7 +17,7 @@ from protocols.vrm import load_avatar
 
 bvhio = pytest.importorskip("bvhio")
 
-MOCAP = SHARED / "mocap"
+MOCAP = FIXTURES / "mocap"
 
 
 def _bvhio_world(path, frames) -> dict[str, np.ndarray]:

@@ -11,8 +11,8 @@ import pytest
 
 from protocols.pose_file import read_pose_file
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
-ORACLE = SHARED / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"
+FIXTURES = Path(__file__).with_name("fixtures")
+ORACLE = FIXTURES / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"
 
 
 def posebridge(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
@@ -48,7 +48,7 @@ def test_convert_real_landmarks_to_pose_file(tmp_path):
 
 
 def test_json_array_needs_fps_and_then_converts(tmp_path):
-    src = SHARED / "golden" / "pose_squats_3d.full.json"
+    src = FIXTURES / "golden" / "pose_squats_3d.full.json"
     line = one_error_line(posebridge("convert", str(src), "-o", str(tmp_path / "a.pose.jsonl")))
     assert "--fps" in line
     proc = posebridge("convert", str(src), "--fps", "30", "-o", str(tmp_path / "a.pose.jsonl"))

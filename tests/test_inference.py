@@ -1,7 +1,7 @@
 """Pose inference (bridge.inference) on the real BlazePose models against MediaPipe's own outputs.
 
 Needs the converted models: run ``posebridge models install`` (``./dev.sh test`` does)
-first. Oracle: ../shared/data/golden/mediapipe-oracle/*.landmarks.jsonl (MediaPipe PoseLandmarker, full
+first. Oracle: tests/fixtures/golden/mediapipe-oracle/*.landmarks.jsonl (MediaPipe PoseLandmarker, full
 model). World distances in millimetres (MediaPipe world frame), image distances in input pixels.
 """
 from __future__ import annotations
@@ -16,16 +16,18 @@ import cv2
 import numpy as np
 import pytest
 
+from bridge import bench_inference
 from bridge.inference import detector, models, sources
-from bridge.inference.cli import bench_inference_main, convert_to_landmarks
+from bridge.inference.cli import convert_to_landmarks
 from bridge.inference.graph import PoseEstimator
 from bridge.inference.landmarker import PoseLandmarker
 from protocols import FormatError
 from protocols.landmarks_file import read_landmark_file
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
-FOOTAGE = SHARED / "footage"
-GOLDEN = SHARED / "golden"
+FIXTURES = Path(__file__).with_name("fixtures")
+FOOTAGE = FIXTURES / "footage"                      # the stills
+SQUATS_VIDEO = Path(__file__).resolve().parents[1] / "recordings" / "pose_squats.mp4"  # ships: the benches' default
+GOLDEN = FIXTURES / "golden"
 ORACLE = GOLDEN / "mediapipe-oracle"
 STILLS = ["pose.jpg", "test_image.jpg", "business-person.png"]
 
@@ -152,7 +154,7 @@ def test_ssd_anchors():
 
 @pytest.fixture(scope="module")
 def squats_frames():
-    return [img for _, img in sources.open_frame_source(str(FOOTAGE / "pose_squats.mp4"))]
+    return [img for _, img in sources.open_frame_source(str(SQUATS_VIDEO))]
 
 
 def test_image_mode_matches_mediapipe(image_estimator, squats_frames):
@@ -226,7 +228,7 @@ def test_test_image_within_mediapipe_samples_expectations(image_estimator):
 
 def test_convert_video_mode_matches_mediapipe(model_paths, tmp_path):
     out = tmp_path / "squats.landmarks.jsonl"
-    assert convert_to_landmarks(str(FOOTAGE / "pose_squats.mp4"), str(out), mode="video", progress=False) == 0
+    assert convert_to_landmarks(str(SQUATS_VIDEO), str(out), mode="video", progress=False) == 0
     header, frames = read_landmark_file(out)
     ref = _oracle("pose_squats.video.landmarks.jsonl")
     assert header.fps == 5.0 and header.source == "pose_squats.mp4"
@@ -277,7 +279,7 @@ def test_convert_bad_input_is_one_line(tmp_path, capsys):
 # ---------------------------------------------------------------------------------------------------
 
 def test_video_source_timestamps():
-    ts = [t for t, _ in sources.open_frame_source(str(FOOTAGE / "pose_squats.mp4"))]
+    ts = [t for t, _ in sources.open_frame_source(str(SQUATS_VIDEO))]
     assert len(ts) == 65
     np.testing.assert_allclose(ts, np.arange(65) / 5.0, atol=1e-6)
 
@@ -298,9 +300,11 @@ def test_unreadable_sources_raise_format_error(spec):
     assert "\n" not in str(info.value)
 
 
-def test_bench_entry_point_runs(model_paths, capsys):
-    assert bench_inference_main([str(FOOTAGE / "pose_squats.mp4"), "--frames", "12", "--detector-frames", "3"]) == 0
+def test_bench_entry_point_runs_on_its_bundled_default(model_paths, capsys):
+    assert bench_inference.DEFAULT_VIDEO.resolve() == SQUATS_VIDEO.resolve()
+    assert bench_inference.main(["--frames", "12", "--detector-frames", "3"]) == 0
     out = capsys.readouterr().out
+    assert "pose_squats.mp4, 65 frames 720x1280" in out
     assert "tracked frame" in out and "detector frame" in out and "memory RSS" in out
 
 

@@ -151,8 +151,8 @@ def test_loop_keeps_time_increasing_by_one_period(tmp_path):
 
 
 def test_a_mediapipe_json_array_replays_at_the_given_fps(tmp_path):
-    """tfjs BlazePose's ``[frames][33][x, y, z]`` world landmarks (shared data), timed by --fps."""
-    src = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "golden" / "pose_squats_3d.full.json"
+    """tfjs BlazePose's ``[frames][33][x, y, z]`` world landmarks (tests/fixtures/golden), timed by --fps."""
+    src = Path(__file__).with_name("fixtures") / "golden" / "pose_squats_3d.full.json"
     raw = json.loads(src.read_text())
     recs = make_recorders([str(tmp_path / "j.landmarks.jsonl")], skeleton=SKEL, avatar=None, avatar_label="default",
                           mirror=False, source=src.name, fps=30.0)

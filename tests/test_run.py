@@ -33,7 +33,8 @@ from protocols.landmarks_file import ReadReport, read_landmark_file
 from protocols.pose_file import read_pose_file
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+FIXTURES = ROOT / "tests" / "fixtures"
+SQUATS_VIDEO = ROOT / "recordings" / "pose_squats.mp4"   # ships as the benches' default footage
 EXE = [sys.executable, "-m", "bridge.cli"]
 SAMPLE = read_landmark_file(SAMPLE_RECORDING)[1]
 
@@ -180,7 +181,7 @@ def test_embedded_default_streams_the_sample_and_serves_the_viewer(tmp_path):
 def test_avatar_flag_drives_the_skeleton_and_the_viewer_file(tmp_path):
     """--avatar: VMC carries exactly the avatar's solved bones, the viewer serves that very file."""
     from protocols.vrm import load_avatar
-    avatar = SHARED / "avatars" / "addon_minimal_vrm0.vrm"
+    avatar = FIXTURES / "avatars" / "addon_minimal_vrm0.vrm"
     rx = Receiver()
     p = _start(["run", "--source", str(SAMPLE_RECORDING), "--avatar", str(avatar), "--vmc", f"127.0.0.1:{rx.port}",
                 "--ws", "127.0.0.1:0", "--duration", "3", "--record", "a.pose.jsonl"], tmp_path)
@@ -367,7 +368,7 @@ def test_config_file_runs_like_flags(tmp_path):
     (["--source", str(SAMPLE_RECORDING), "--config", "nope.toml"], "cannot open config"),
     (["--source", str(SAMPLE_RECORDING), "--ws", "0.0.0.0:0"], "refusing"),
     (["--source", "camera:x"], "camera:N"),
-    (["--source", str(SHARED / "golden" / "pose_squats_3d.full.json")], "give --fps"),
+    (["--source", str(FIXTURES / "golden" / "pose_squats_3d.full.json")], "give --fps"),
 ])
 def test_bad_input_is_one_line_and_a_nonzero_exit(tmp_path, args, needle):
     ws = [] if "--ws" in args else ["--no-ws"]
@@ -398,8 +399,8 @@ def test_a_failed_start_leaves_earlier_recordings_alone(tmp_path):
 def test_video_source_runs_real_inference_into_vmc_and_a_journal(tmp_path):
     """The whole live path on real footage: the squats video → BlazePose on onnxruntime → solver
     → VMC on loopback, with a landmark journal that matches MediaPipe's own VIDEO-mode output."""
-    video = SHARED / "footage" / "pose_squats.mp4"
-    oracle = read_landmark_file(SHARED / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl")[1]
+    video = SQUATS_VIDEO
+    oracle = read_landmark_file(FIXTURES / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl")[1]
     rx = Receiver()
     try:
         p = subprocess.run(EXE + ["run", "--source", str(video), "--speed", "2", "--no-ws", "--vmc",

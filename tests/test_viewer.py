@@ -7,7 +7,7 @@ The pose that raises an arm is written from the frame's definition (VRM1 normali
 avatar's left, arms along ±X; +80° about +Z lifts the left arm, −80° the right one). The camera
 looks at the avatar's front, so its left arm is on the right of the picture.
 
-No VRM 0.x model in ../shared/data has a mesh that moves with its bones (UniVRM's EmissionMigration
+No VRM 0.x model in tests/fixtures/avatars has a mesh that moves with its bones (UniVRM's EmissionMigration
 shows static spheres; addon_minimal_vrm0 has no mesh), so for it the viewer draws the bones
 (its automatic bone overlay): the picture then shows three-vrm's raw bones after
 ``VRMUtils.rotateVRM0`` and the (−x, y, −z, w) flip, which is what a VRM 0.x body would follow.

@@ -27,8 +27,8 @@ from core.solver import solve_batch
 from protocols.landmarks_file import read_landmark_file
 from protocols.vmc import MAX_DATAGRAM, PROFILES, VmcEncoder
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
-LANDMARKS = SHARED / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"
+FIXTURES = Path(__file__).with_name("fixtures")
+LANDMARKS = FIXTURES / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"
 
 #: UnityEngine.HumanBodyBones (docs.unity3d.com), minus LastBone.
 HUMAN_BODY_BONES = """Hips LeftUpperLeg RightUpperLeg LeftLowerLeg RightLowerLeg LeftFoot RightFoot Spine Chest

@@ -11,7 +11,7 @@ import json
 import numpy as np
 import pytest
 
-from anim_helpers import (SHARED, VRM0_AVATAR, VRM1_AVATAR, angle_deg, assert_valid, node, validate)
+from anim_helpers import (FIXTURES, VRM0_AVATAR, VRM1_AVATAR, angle_deg, assert_valid, node, validate)
 from bridge.avatars import DEFAULT_AVATAR
 from bridge.bench_recording import synthetic_poses
 from core import quat
@@ -198,7 +198,7 @@ def test_three_vrm_known_fact_on_the_idle_loop():
     """Harness check against a published fact: three-vrm plays three-vrm_idle_loop.vrma's middle key
     (t = 5.208 s) as leftUpperArm (−0.0109, −0.0189, −0.6173, 0.7864) on VRM 1.0 and
     (0.0109, −0.0189, 0.6173, 0.7864) on VRM 0.x."""
-    vrma = SHARED / "vrma" / "three-vrm_idle_loop.vrma"
+    vrma = FIXTURES / "vrma" / "three-vrm_idle_loop.vrma"
     r1 = _sample(vrma, VRM1_AVATAR, [5.208375])
     r0 = _sample(vrma, VRM0_AVATAR, [5.208375])
     np.testing.assert_allclose(r1["bones"]["leftUpperArm"][0], [-0.0109, -0.0189, -0.6173, 0.7864], atol=1e-4)

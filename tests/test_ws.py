@@ -32,8 +32,8 @@ from protocols.pose_file import PoseHeader, PoseJournal, read_pose_file
 from protocols.ws_messages import hello_message
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared" / "data"
-LANDMARKS = SHARED / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"
+FIXTURES = ROOT / "tests" / "fixtures"
+LANDMARKS = FIXTURES / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"
 ROBOT = Path(__file__).with_name("fixtures") / "avatars" / "addon_debug_robot_vrm1.vrm"
 
 
