@@ -145,17 +145,17 @@ def _measure(vmc: VmcSender, ws: WsServer, poses: list[Pose], rate: float
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="posebridge bench outputs", description=__doc__.splitlines()[0])
-    ap.add_argument("--frames", type=int, default=600, help="frames to send (default 600)")
-    ap.add_argument("--rate", type=float, default=60.0,
+    ap = argparse.ArgumentParser(prog="posebridge bench outputs", description=__doc__.splitlines()[0].replace("``", ""))
+    ap.add_argument("--frames", type=int, default=600, metavar="N", help="frames to send (default 600)")
+    ap.add_argument("--rate", type=float, default=60.0, metavar="FPS",
                     help="frames per second of the paced run, judged against the target (default 60); "
                          "a back-to-back run follows for reference; 0 = back to back only")
-    ap.add_argument("--vmc-targets", type=int, default=1, help="VMC receivers (default 1)")
-    ap.add_argument("--ws-clients", type=int, default=1, help="WebSocket clients (default 1)")
+    ap.add_argument("--vmc-targets", type=int, default=1, metavar="N", help="VMC receivers (default 1)")
+    ap.add_argument("--ws-clients", type=int, default=1, metavar="N", help="WebSocket clients (default 1)")
     ap.add_argument("--check", action="store_true", help=f"exit 1 when the median exceeds {TARGET_MS} ms")
     args = ap.parse_args(argv)
     if args.frames < 1 or args.vmc_targets < 1 or args.ws_clients < 0 or args.rate < 0:
-        print("posebridge: error: --frames and --vmc-targets must be ≥ 1, --ws-clients and --rate ≥ 0")
+        print("posebridge: error: --frames and --vmc-targets must be ≥ 1, --ws-clients and --rate ≥ 0", file=sys.stderr)
         return 2
 
     poses = _poses(args.frames)

@@ -74,12 +74,14 @@ def write_synthetic_landmarks(path: str | Path, skeleton: Skeleton, minutes: flo
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="posebridge bench vrma", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--minutes", type=float, default=10.0, help="length of the synthetic input (default 10)")
-    ap.add_argument("--fps", type=float, default=30.0, help="frame rate of the synthetic input (default 30)")
-    ap.add_argument("--input", help="time this landmark file instead of a synthetic one")
-    ap.add_argument("--tolerance", type=float, default=None, help="keyframe reduction bound, degrees")
-    ap.add_argument("--keep", help="folder to keep the input and the .vrma in (default: a temp folder)")
+    ap = argparse.ArgumentParser(prog="posebridge bench vrma", description=__doc__.split("\n\n")[0].replace("``", ""))
+    ap.add_argument("--minutes", type=float, default=10.0, metavar="MIN", help="length of the synthetic input (default 10)")
+    ap.add_argument("--fps", type=float, default=30.0, metavar="FPS", help="frame rate of the synthetic input (default 30)")
+    ap.add_argument("--input", metavar="FILE",
+                    help="time this .landmarks.jsonl file instead of a synthetic one (default: synthetic)")
+    ap.add_argument("--tolerance", type=float, default=None, metavar="DEG",
+                    help="keyframe reduction bound, degrees (default: no reduction, a key per frame)")
+    ap.add_argument("--keep", metavar="DIR", help="folder to keep the input and the .vrma in (default: a temp folder)")
     ap.add_argument("--strict", action="store_true", help=f"exit 1 when over the {TARGET_S:.0f} s target")
     a = ap.parse_args(argv)
     skel = default_skeleton()
