@@ -28,7 +28,8 @@ setup_python() {
 }
 
 setup_node() {
-  # three, three-vrm (the viewer), three-vrm-animation and gltf-validator (tests): from npm, no CDN.
+  # The tests' JavaScript tools (three-vrm-animation, gltf-validator, three-vrm in Node) and the
+  # source of the vendored viewer modules: from npm's lock, no CDN.
   if [ -f package.json ]; then
     if [ ! -d node_modules ] || [ package-lock.json -nt node_modules ]; then
       npm ci --no-audit --no-fund --loglevel=error
@@ -79,8 +80,7 @@ cmd=${1:-}
 [ $# -gt 0 ] && shift
 case "$cmd" in
   run)
-    setup_python
-    setup_node
+    setup_python  # no Node.js: the viewer's modules are vendored (bridge/viewer/vendor)
     exec .venv/bin/posebridge run "$@"
     ;;
   test)
