@@ -125,7 +125,8 @@ class Progress:
             width = os.get_terminal_size(self.stream.fileno()).columns or 80   # 0: a terminal that never said
         except (OSError, ValueError, AttributeError):
             width = 80
+        # Marked drawn first: Ctrl+C may land inside the write, and clear() must still erase it.
+        self._drawn = True
         # One row: a line that wraps cannot be redrawn with \r.
         self.stream.write("\r" + self.text()[: max(10, width - 1)] + "\x1b[K")
         self.stream.flush()
-        self._drawn = True

@@ -59,8 +59,8 @@ class _JournalRecorder:
             self._j = journal(self.path)
         except OSError as exc:
             raise RecorderError(f"cannot record {path}: {exc.strerror or exc}") from None
-        except FormatError as exc:       # appending to a file that is not this kind of journal
-            raise RecorderError(f"cannot append to {path}: {exc}") from None
+        except FormatError as exc:       # appending to a journal of another kind, avatar, …
+            raise RecorderError(str(exc)) from None
         self.frames = 0
         end = self._j.appended_to
         self.appended = end is not None      # frames go after an existing journal's

@@ -161,7 +161,8 @@ def choose_source(s: cfgmod.RunSettings):
     if src.is_camera(spec):
         if not spec[len("camera:"):].isdigit():
             raise UserError(f"--source {spec!r}: expected camera:N, e.g. camera:0")
-        return src.ImageSource(spec, s.fps), _estimator(s, spec), s.loop, f"{spec} (live; retries if it goes away)"
+        return src.ImageSource(spec, s.fps), _estimator(s, spec), s.loop, (
+            f"{spec} (live; an error if no frame comes within {CAMERA_GIVE_UP_S:g} s, retries if it goes away later)")
     if src.is_landmark_file(spec):
         replay = src.LandmarkReplay(spec, s.fps)
         replay.load()
@@ -315,7 +316,8 @@ def run_main(args: argparse.Namespace) -> int:
             except Exception:
                 pass
     c = telemetry.snapshot()["counters"]
-    why = {"end": "the source ended", "stopped": "stopped", "error": "error"}.get(result.reason, result.reason)
+    why = {"end": "the source ended", "stopped": "stopped", "error": "stopped by an error"}.get(result.reason,
+                                                                                          result.reason)
     # dropped_*: frames a busy later stage skipped (latest frame wins), not lost recordings.
     print(f"posebridge: {why}: {c.get('sent', 0)} frames sent"
           + "".join(f", {k.replace('_', ' ')} {v}" for k, v in sorted(c.items())
