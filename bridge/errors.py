@@ -32,13 +32,14 @@ def same_file(a: str | os.PathLike, b: str | os.PathLike) -> bool:
 
 
 def check_output(path: str, flag: str, inputs: dict[str, str | None], *, overwrite: bool = False,
-                 append: bool = False) -> None:
+                 append: bool = False, offers_append: bool = False) -> None:
     """Refuse, with a one-line UserError, an output that would destroy a user's file.
 
     ``path`` is the output given with ``flag`` (``--record``, ``-o``); ``inputs`` maps each input
     flag to its path (None, or a ``camera:N``, is skipped). Refused: an output that is an input
     (whatever ``overwrite`` says: the input is read while the output is written); a folder; an
     existing file unless ``overwrite``, or ``append`` for a journal (``JOURNALS``).
+    ``offers_append``: the command has ``--append`` (the refusal then names it for journals).
     """
     for in_flag, in_path in inputs.items():
         if in_path and not in_path.startswith("camera:") and same_file(path, in_path):
@@ -52,5 +53,6 @@ def check_output(path: str, flag: str, inputs: dict[str, str | None], *, overwri
         raise UserError(f"{flag} {path} exists and --append adds only to .landmarks.jsonl and .pose.jsonl "
                         f"journals: give --overwrite to replace it, or another name")
     if p.exists() and not overwrite and not (append and journal):
-        more = "--append to add to it, --overwrite to replace it" if journal else "--overwrite to replace it"
+        more = "--append to add to it, --overwrite to replace it" if journal and offers_append \
+            else "--overwrite to replace it"
         raise UserError(f"{flag} {path} exists: give {more}, or another name")

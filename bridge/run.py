@@ -249,7 +249,7 @@ def run_main(args: argparse.Namespace) -> int:
     for rec in s.record:
         kind_of(rec)   # a name that cannot be recorded is refused first, whatever else is wrong with it
         check_output(rec, "--record", {"--source": s.source, "--avatar": s.avatar, "--config": s.config},
-                     overwrite=s.overwrite, append=s.append)
+                     overwrite=s.overwrite, append=s.append, offers_append=True)
     vmc_targets = [parse_endpoint(v, "--vmc") for v in s.vmc]   # checked even when --no-vmc
     if s.no_vmc:
         vmc_targets = []
@@ -261,7 +261,8 @@ def run_main(args: argparse.Namespace) -> int:
     source, estimator, loop, described = choose_source(s)
     bake_avatar = _load_bake_avatar(s, avatar)
     for rec in s.record:   # the source chosen by default (the bundled sample) is an input too
-        check_output(rec, "--record", {"--source": source.name}, overwrite=s.overwrite, append=s.append)
+        check_output(rec, "--record", {"--source": source.name}, overwrite=s.overwrite, append=s.append,
+                     offers_append=True)
     recorders: list = []
     telemetry = Telemetry()
     telemetry.set_info(smoothing=smoothing_report(solver_cfg))

@@ -271,7 +271,7 @@ def files(tmp_path):
     (["convert", "{SAMPLE}", "-o", "same.vrm", "--avatar", "robot.vrm", "--overwrite"], "is the --avatar file"),
     (["convert", "existing.landmarks.jsonl", "-o", "./existing.landmarks.jsonl", "--overwrite"], "is the INPUT file"),
     (["convert", "{SAMPLE}", "-o", "old.vrma"], "--overwrite"),
-    (["convert", "{SAMPLE}", "-o", "old.pose.jsonl"], "--overwrite"),
+    (["convert", "{SAMPLE}", "-o", "old.pose.jsonl"], "exists: give --overwrite"),
     (["run", "--avatar", "robot.vrm", "--record", "robot.vrm"], "is the --avatar file"),
     (["run", "--avatar", "robot.vrm", "--record", "robot.vrm", "--overwrite"], "is the --avatar file"),
     (["run", "--record", "existing.landmarks.jsonl"], "--append"),
