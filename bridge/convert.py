@@ -8,14 +8,17 @@ bundled mannequin, with the motion baked in), ``.bvh``.
 The output is written once, atomically: it holds its old content (or does not exist) until the
 complete new file replaces it. An existing output needs ``--overwrite``; an output that is an
 input (INPUT, ``--avatar``) is refused. Progress shows on a terminal (:mod:`bridge.progress`);
-Ctrl+C leaves nothing under the output's name and exits 130.
+Ctrl+C leaves nothing under the output's name and exits 130 — but for a ``camera:N``, which has no
+end, it ends the capture and the frames so far are converted.
 """
 from __future__ import annotations
 
 import argparse
 import contextlib
 import os
+import signal
 import sys
+import threading
 from pathlib import Path
 from typing import Iterator
 
@@ -273,7 +276,9 @@ def _convert(args: argparse.Namespace, progress: Progress) -> int:
         lheader, frames, total = open_inference(inp, args.mode, args.fps, args.threads, args.provider,
                                                 smooth=out_kind == ".landmarks.jsonl" and cfg.smoothing != "off")
         progress.stage("inference", total=total, counting=True)
-        with contextlib.closing(frames):
+        with contextlib.closing(frames), _ctrl_c_ends_a_camera(inp) as stopped:
+            if stopped is not None:
+                frames = _until(frames, stopped)
             if out_kind == ".landmarks.jsonl":
                 return infer_to_landmarks(inp, args.output, lheader, frames, progress)
             collected = []
@@ -306,6 +311,28 @@ def _convert(args: argparse.Namespace, progress: Progress) -> int:
     progress.clear()
     print(f"posebridge: wrote {args.output} ({_frames(len(lm))}{inferred})", file=sys.stderr)
     return 0
+
+
+@contextlib.contextmanager
+def _ctrl_c_ends_a_camera(inp: str) -> Iterator[threading.Event | None]:
+    """A camera has no end: there Ctrl+C ends the capture (the Event is set) and the frames so far
+    are converted, as ``run`` stops on it. Other inputs: None, and Ctrl+C interrupts."""
+    if not inp.startswith("camera:") or threading.current_thread() is not threading.main_thread():
+        yield None
+        return
+    stopped = threading.Event()
+    old = signal.signal(signal.SIGINT, lambda signum, frame: stopped.set())
+    try:
+        yield stopped
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+def _until(frames: Iterator[LandmarkFrame], stopped: threading.Event) -> Iterator[LandmarkFrame]:
+    for f in frames:
+        yield f
+        if stopped.is_set():
+            return
 
 
 def infer_to_landmarks(inp: str, output: str, header: LandmarkHeader, frames: Iterator[LandmarkFrame],

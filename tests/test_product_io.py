@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import os
 import pty
+import re
 import select
 import shutil
 import signal
@@ -200,7 +201,9 @@ FAKE_CAMERA = textwrap.dedent("""
             pass
 
     isrc.open_frame_source = fake_open
-    bsrc.load_estimator = lambda *a, **k: FakeEstimator()
+    bsrc.load_estimator = lambda *a, **k: FakeEstimator()          # run
+    import bridge.inference
+    bridge.inference.PoseEstimator = lambda **kw: FakeEstimator()  # convert
     from bridge.cli import main
     sys.exit(main(sys.argv[1:]))
 """)
@@ -391,11 +394,12 @@ def _noise_video(path: Path, frames: int) -> None:
     w.release()
 
 
-def _on_a_terminal(args: list[str], cwd: Path, interrupt_after: str | None, timeout: float = 120) -> tuple[int, str]:
-    """Run with stderr on a pseudo-terminal; SIGINT once ``interrupt_after`` has been drawn.
-    Returns the exit status and everything written to the terminal."""
+def _on_a_terminal(args: list[str], cwd: Path, interrupt_after: str | None, timeout: float = 120,
+                   exe: list[str] = EXE) -> tuple[int, str]:
+    """Run with stderr on a pseudo-terminal; SIGINT once the regular expression ``interrupt_after``
+    matches what has been drawn. Returns the exit status and everything written to the terminal."""
     master, slave = pty.openpty()
-    p = subprocess.Popen([*EXE, *args], cwd=cwd, env=_env(), stdout=subprocess.DEVNULL, stderr=slave)
+    p = subprocess.Popen([*exe, *args], cwd=cwd, env=_env(), stdout=subprocess.DEVNULL, stderr=slave)
     os.close(slave)
     out, sent, deadline = b"", False, time.monotonic() + timeout
     try:
@@ -409,7 +413,7 @@ def _on_a_terminal(args: list[str], cwd: Path, interrupt_after: str | None, time
                 if not chunk:
                     break
                 out += chunk
-            if interrupt_after and not sent and interrupt_after.encode() in out:
+            if interrupt_after and not sent and re.search(interrupt_after.encode(), out):
                 p.send_signal(signal.SIGINT)
                 sent = True
             if not ready and p.poll() is not None:
@@ -433,6 +437,28 @@ def test_progress_on_a_terminal_and_ctrl_c_keeps_nothing(tmp_path, output):
     assert last.startswith("posebridge: interrupted after ") and "of 3000 frames" in last
     assert f"{output} was not created" in last
     assert sorted(p.name for p in tmp_path.iterdir()) == ["long.avi"]
+
+
+@pytest.mark.parametrize("output", ["cam.landmarks.jsonl", "cam.pose.jsonl"])
+def test_ctrl_c_ends_a_camera_capture_and_keeps_it(tmp_path, output):
+    """A camera has no end: Ctrl+C is how its conversion stops, and what was captured is written."""
+    fake = tmp_path / "fake_camera.py"
+    fake.write_text(FAKE_CAMERA)
+    code, screen = _on_a_terminal(["convert", "camera:0", "-o", output], tmp_path,
+                                  interrupt_after=r"inference ([3-9]\d|\d{3,}) frames", exe=[sys.executable, str(fake)])
+    assert code == 0, screen
+    last = screen.strip().split("\r")[-1].replace("\x1b[K", "").strip()
+    assert last.startswith(f"posebridge: wrote {output} (")
+    if output.endswith(".landmarks.jsonl"):
+        rep = ReadReport()
+        header, frames = read_landmark_file(tmp_path / output, rep)
+        assert not rep.skipped and not rep.truncated_tail and header.source == "camera:0"
+        assert len(frames) >= 30
+        for f in frames:
+            assert min(np.abs(f.world - s.world).max() for s in SAMPLE) < 2e-6
+    else:
+        _, poses = read_pose_file(tmp_path / output)
+        assert len(poses) >= 30
 
 
 def test_ctrl_c_with_overwrite_leaves_the_old_output_as_it_was(tmp_path):
