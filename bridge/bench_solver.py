@@ -99,7 +99,7 @@ def bench_convert(n_frames: int = 18000, avatar: str | None = None, rounds: int 
         add_convert_arguments(parser)
         runs = []
         for _ in range(rounds + 1):
-            args = parser.parse_args([str(src), "-o", str(out)] + (["--avatar", avatar] if avatar else []))
+            args = parser.parse_args([str(src), "-o", str(out), "--overwrite"] + (["--avatar", avatar] if avatar else []))
             t0 = time.perf_counter()
             with contextlib.redirect_stderr(io.StringIO()):      # its "wrote ..." line
                 convert_main(args)
