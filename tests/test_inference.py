@@ -18,7 +18,7 @@ import pytest
 
 from bridge import bench_inference
 from bridge.inference import detector, models, sources
-from bridge.inference.cli import convert_to_landmarks
+from bridge.cli import main as posebridge
 from bridge.inference.graph import PoseEstimator
 from bridge.inference.landmarker import PoseLandmarker
 from protocols import FormatError
@@ -223,12 +223,12 @@ def test_test_image_within_mediapipe_samples_expectations(image_estimator):
 
 
 # ---------------------------------------------------------------------------------------------------
-# VIDEO mode, through the landmark-file converter
+# VIDEO mode, through `posebridge convert … -o X.landmarks.jsonl`
 # ---------------------------------------------------------------------------------------------------
 
 def test_convert_video_mode_matches_mediapipe(model_paths, tmp_path):
     out = tmp_path / "squats.landmarks.jsonl"
-    assert convert_to_landmarks(str(SQUATS_VIDEO), str(out), mode="video", progress=False) == 0
+    assert posebridge(["convert", str(SQUATS_VIDEO), "-o", str(out), "--mode", "video"]) == 0
     header, frames = read_landmark_file(out)
     ref = _oracle("pose_squats.video.landmarks.jsonl")
     assert header.fps == 5.0 and header.source == "pose_squats.mp4"
@@ -257,7 +257,7 @@ def test_convert_folder_in_image_mode_writes_nulls(model_paths, tmp_path):
     cv2.imwrite(str(folder / "a.png"), cv2.imread(str(FOOTAGE / "pose.jpg")))
     cv2.imwrite(str(folder / "b.png"), np.full((120, 160, 3), 255, np.uint8))  # nobody
     out = tmp_path / "f.landmarks.jsonl"
-    assert convert_to_landmarks(str(folder), str(out), mode="image", fps=10.0, progress=False) == 0
+    assert posebridge(["convert", str(folder), "-o", str(out), "--mode", "image", "--fps", "10"]) == 0
     lines = out.read_text().splitlines()
     assert json.loads(lines[2])["world"] is None
     _, frames = read_landmark_file(out)
@@ -269,7 +269,7 @@ def test_convert_folder_in_image_mode_writes_nulls(model_paths, tmp_path):
 def test_convert_bad_input_is_one_line(tmp_path, capsys):
     bad = tmp_path / "x.mp4"
     bad.write_bytes(b"not a video")
-    assert convert_to_landmarks(str(bad), str(tmp_path / "o.landmarks.jsonl"), progress=False) == 1
+    assert posebridge(["convert", str(bad), "-o", str(tmp_path / "o.landmarks.jsonl")]) == 2     # a user error
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "x.mp4" in err
 
