@@ -90,7 +90,7 @@ case "$cmd" in
     .venv/bin/posebridge models install
     # Compile the solver's per-frame step into numba's cache once, before tests start processes
     # that would each compile it (a first run on a machine takes about 10 s).
-    .venv/bin/python -c "import numpy as np; from core.skeleton import default_skeleton; from core.solver import Solver; Solver(default_skeleton()).solve_rows(np.zeros(1), np.zeros((1, 33, 5)))"
+    .venv/bin/python -c "import numpy as np; from posebridge.core.skeleton import default_skeleton; from posebridge.core.solver import Solver; Solver(default_skeleton()).solve_rows(np.zeros(1), np.zeros((1, 33, 5)))"
     exec .venv/bin/python -m pytest "$@"
     ;;
   vendor)

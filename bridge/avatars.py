@@ -3,8 +3,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from core.skeleton import Skeleton, default_skeleton
-from protocols.vrm import Avatar, load_avatar
+from posebridge.core.skeleton import Skeleton, default_skeleton
+from posebridge.protocols.vrm import Avatar, load_avatar
 
 #: The mannequin VRM 1.0 that ships with posebridge, generated from the default skeleton by
 #: ``protocols/mannequin.py`` (``python -m protocols.mannequin bridge/data/mannequin.vrm``).

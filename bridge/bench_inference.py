@@ -21,9 +21,9 @@ from pathlib import Path
 
 import numpy as np
 
-from bridge.errors import UserError
-from bridge.sources import SAMPLE_RECORDING
-from protocols import FormatError
+from posebridge.errors import UserError
+from posebridge.sources import SAMPLE_RECORDING
+from posebridge.protocols import FormatError
 
 #: The benchmarks' footage (bench inference, bench pipeline): beside the bundled sample recording.
 DEFAULT_VIDEO = SAMPLE_RECORDING.with_name("pose_squats.mp4")
@@ -47,7 +47,7 @@ def _rss_mb() -> float:
 
 def _load_frames(path: str, limit: int = MAX_FRAMES) -> list[np.ndarray]:
     """The first ``limit`` frames, decoded once (the benchmark loops them; decoding is not timed)."""
-    from bridge.inference import sources
+    from posebridge.inference import sources
 
     return [img for _, (_, img) in zip(range(limit), sources.open_frame_source(path))]
 
@@ -108,8 +108,8 @@ def main(argv: list[str]) -> int:
         raise UserError("--threads must be ≥ 1")
     if not Path(args.video).is_file():
         raise UserError(f"{args.video}: no such file (give the video path)")
-    from bridge.inference.graph import PoseEstimator
-    from bridge.inference.models import ModelsUnavailable
+    from posebridge.inference.graph import PoseEstimator
+    from posebridge.inference.models import ModelsUnavailable
 
     try:
         frames = _load_frames(args.video)

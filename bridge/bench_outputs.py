@@ -18,13 +18,13 @@ from pathlib import Path
 
 import numpy as np
 
-from bridge.vmc_sender import VmcSender
-from bridge.ws_server import WsServer
-from core import quat
-from core.pose import Pose
-from core.skeleton import default_skeleton
-from protocols.pose_file import PoseHeader
-from protocols.ws_messages import hello_message
+from posebridge.vmc_sender import VmcSender
+from posebridge.ws_server import WsServer
+from posebridge.core import quat
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import default_skeleton
+from posebridge.protocols.pose_file import PoseHeader
+from posebridge.protocols.ws_messages import hello_message
 
 TARGET_MS = 0.3
 
@@ -94,7 +94,7 @@ class Readers:
     (in-process receiver threads would contend for the GIL and be measured with the sender)."""
 
     def __init__(self, url: str | None, n_ws: int, n_udp: int = 0):
-        code = ("import asyncio, sys; from bridge.bench_outputs import _readers; "
+        code = ("import asyncio, sys; from posebridge.bench_outputs import _readers; "
                 "asyncio.run(_readers(sys.argv[1] if sys.argv[1] != '-' else None, int(sys.argv[2]), int(sys.argv[3])))")
         self.proc = subprocess.Popen([sys.executable, "-c", code, url or "-", str(n_ws), str(n_udp)],
                                      stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,

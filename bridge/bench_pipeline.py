@@ -32,13 +32,13 @@ from pathlib import Path
 
 import numpy as np
 
-from bridge.bench_inference import DEFAULT_VIDEO
-from bridge.errors import UserError
-from bridge.pipeline import FnOutput, Pipeline, PipelineConfig
-from bridge.sources import SAMPLE_RECORDING, ImageSource, LandmarkReplay, SourceUnavailable, load_estimator
-from bridge.telemetry import Telemetry
-from core.skeleton import default_skeleton
-from core.solver import Solver, SolverConfig
+from posebridge.bench_inference import DEFAULT_VIDEO
+from posebridge.errors import UserError
+from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
+from posebridge.sources import SAMPLE_RECORDING, ImageSource, LandmarkReplay, SourceUnavailable, load_estimator
+from posebridge.telemetry import Telemetry
+from posebridge.core.skeleton import default_skeleton
+from posebridge.core.solver import Solver, SolverConfig
 
 TARGET_REPLAY_MS = 2.0
 TARGET_INFERENCE_MS = 35.0
@@ -60,14 +60,14 @@ class _Sinks:
     burns CPU in this process) and a WebSocket server on a free port."""
 
     def __init__(self, skeleton, ws: bool = True):
-        from bridge.vmc_sender import VmcSender
+        from posebridge.vmc_sender import VmcSender
         self.rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.rx.bind(("127.0.0.1", 0))
         self.vmc = VmcSender([self.rx.getsockname()], skeleton)
         self.outputs = [FnOutput("vmc", self.vmc.send)]
         self.ws = None
         if ws:
-            from bridge.ws_server import WsServer
+            from posebridge.ws_server import WsServer
             self.ws = WsServer("127.0.0.1", 0, None, {"format": "posebridge.pose", "version": 1}, None).start()
             self.outputs.append(FnOutput("ws", self.ws.publish))
 
@@ -140,8 +140,8 @@ class _Clients:
 
 
 def _soak(seconds: float, clients: int) -> dict:
-    from bridge.recorders import PoseRecorder
-    from protocols.pose_file import PoseHeader, read_pose_file
+    from posebridge.recorders import PoseRecorder
+    from posebridge.protocols.pose_file import PoseHeader, read_pose_file
     tmp = Path(tempfile.mkdtemp(prefix="posebridge-soak-"))
     journal = tmp / "soak.pose.jsonl"
     rec = PoseRecorder(journal, PoseHeader())

@@ -14,14 +14,14 @@ from pathlib import Path
 
 import numpy as np
 
-from core import quat
-from core.frames import vrm1_to_mediapipe
-from core.landmarks import LandmarkFrame
-from core.pose import Pose
-from core.skeleton import Skeleton, default_skeleton, forward_kinematics, landmarks_from_world
-from core.solver import SolverConfig, solve_batch
-from protocols.landmarks_file import LandmarkHeader, LandmarkJournal, load_landmarks
-from protocols.vrma import write_vrma
+from posebridge.core import quat
+from posebridge.core.frames import vrm1_to_mediapipe
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import Skeleton, default_skeleton, forward_kinematics, landmarks_from_world
+from posebridge.core.solver import SolverConfig, solve_batch
+from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal, load_landmarks
+from posebridge.protocols.vrma import write_vrma
 
 TARGET_S = 10.0
 

@@ -19,19 +19,19 @@ from pathlib import Path
 
 import numpy as np
 
-from bridge.avatars import resolve
-from core.landmarks import LandmarkFrame
-from core.solver import Solver, SolverConfig
-from core.synth import pose_landmarks, random_motion, with_visibility
+from posebridge.avatars import resolve
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.core.solver import Solver, SolverConfig
+from posebridge.core.synth import pose_landmarks, random_motion, with_visibility
 
 #: A child process that solves one frame and prints, on this machine's clock, when it started
 #: solving (imports done), when the Solver was ready and when the first pose came out.
 _START = """
 import time, sys
 import numpy as np
-from core.skeleton import default_skeleton
-from core.solver import Solver, SolverConfig
-from core.landmarks import LandmarkFrame
+from posebridge.core.skeleton import default_skeleton
+from posebridge.core.solver import Solver, SolverConfig
+from posebridge.core.landmarks import LandmarkFrame
 a = time.time()
 s = Solver(default_skeleton(), SolverConfig())
 b = time.time()
@@ -74,8 +74,8 @@ def bench_convert(n_frames: int = 18000, avatar: str | None = None, rounds: int 
     import io
     import json
 
-    from bridge.convert import add_convert_arguments, convert_main
-    from protocols.landmarks_file import LandmarkHeader
+    from posebridge.convert import add_convert_arguments, convert_main
+    from posebridge.protocols.landmarks_file import LandmarkHeader
 
     skel, _ = resolve(avatar)
     rng = np.random.default_rng(1)

@@ -12,8 +12,8 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
-from bridge.errors import UserError
-from protocols import FormatError
+from posebridge.errors import INTERRUPTED_EXIT, USER_ERROR_EXIT, UserError
+from posebridge.protocols import FormatError
 
 __all__ = ["main", "UserError"]
 
@@ -26,14 +26,14 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _run(argv: list[str]) -> int:
-    from bridge import run
+    from posebridge import run
     parser = _Parser(prog="posebridge run", description="Stream a live or replayed person to VMC and WebSocket.")
     run.add_run_arguments(parser)
     return run.run_main(parser.parse_args(argv))
 
 
 def _convert(argv: list[str]) -> int:
-    from bridge import convert
+    from posebridge import convert
     parser = _Parser(prog="posebridge convert", description="Convert between landmark, pose and animation files.")
     convert.add_convert_arguments(parser)
     return convert.convert_main(parser.parse_args(argv))
@@ -41,16 +41,16 @@ def _convert(argv: list[str]) -> int:
 
 #: ``posebridge bench NAME``: one line each, and the module whose ``main(argv)`` runs it.
 _BENCHES = {
-    "solver": ("the solver's per-frame step, batch loop and start-up", "bridge.bench_solver:main"),
-    "inference": ("per-frame pose inference time and memory on a video", "bridge.bench_inference:main"),
-    "outputs": ("what sending one frame over VMC and WebSocket costs", "bridge.bench_outputs:main"),
-    "vrma": ("a long landmark file -> .vrma, end to end", "bridge.bench_recording:main"),
-    "pipeline": ("capture -> send latency and CPU use of the live pipeline", "bridge.bench_pipeline:main"),
+    "solver": ("the solver's per-frame step, batch loop and start-up", "posebridge.bench_solver:main"),
+    "inference": ("per-frame pose inference time and memory on a video", "posebridge.bench_inference:main"),
+    "outputs": ("what sending one frame over VMC and WebSocket costs", "posebridge.bench_outputs:main"),
+    "vrma": ("a long landmark file -> .vrma, end to end", "posebridge.bench_recording:main"),
+    "pipeline": ("capture -> send latency and CPU use of the live pipeline", "posebridge.bench_pipeline:main"),
 }
 
 
 def _vmc_monitor(argv: list[str]) -> int:
-    from bridge import vmc_monitor
+    from posebridge import vmc_monitor
     parser = _Parser(
         prog="posebridge vmc monitor",
         description="Listen where a VMC receiver would and show what arrives: senders, frames, bones and "
@@ -94,14 +94,14 @@ COMMANDS = {
     "bench": ("measure speed: " + ", ".join(_BENCHES), lambda argv: _group("bench", _BENCHES, argv)),
     # models parses its own arguments (install and its options) in bridge/inference/models.py.
     "models": ("install: fetch the BlazePose models and convert them to ONNX (once)",
-               lambda argv: _call("bridge.inference.models:main", argv)),
+               lambda argv: _call("posebridge.inference.models:main", argv)),
     "vmc": ("monitor: show the VMC stream arriving on a port", lambda argv: _group("vmc", _VMC, argv)),
 }
 
 #: The exit status of an error the user can fix (bad option, bad input file, busy port), the same
-#: for every command; argparse exits with 2 for its own errors too. 1 is left for failures at run
-#: time (a recorder that could not write), 130 for Ctrl+C.
-USER_ERROR = 2
+#: for every command (bridge/errors.py; argparse exits with 2 for its own errors too). 1 is left for
+#: failures at run time (a recorder that could not write), 130 for Ctrl+C.
+USER_ERROR = USER_ERROR_EXIT
 
 #: The checkout's pyproject.toml when running from one (bridge/ beside it).
 _PYPROJECT = Path(__file__).resolve().parents[1] / "pyproject.toml"
@@ -163,7 +163,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"posebridge: error: {exc.code}", file=sys.stderr)   # sys.exit("message")
         return USER_ERROR
     except KeyboardInterrupt:
-        return 130
+        return INTERRUPTED_EXIT
 
 
 if __name__ == "__main__":

@@ -25,7 +25,7 @@ import tomllib
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
-from protocols import FormatError
+from posebridge.protocols import FormatError
 
 
 @dataclass

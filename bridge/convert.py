@@ -22,17 +22,17 @@ import threading
 from pathlib import Path
 from typing import Iterator
 
-from bridge.avatars import resolve
-from bridge.errors import INTERRUPTED_EXIT, UserError, check_output
-from bridge.progress import Progress
-from core.landmarks import LandmarkFrame
-from protocols import FormatError
-from core.pose import Pose
-from core.skeleton import Skeleton
-from core.solver import MAX_SMOOTHING_LAG, SMOOTHING_MODES, Solver, SolverConfig
-from protocols.landmarks_file import (LandmarkArrays, LandmarkHeader, LandmarkJournal, ReadReport,
+from posebridge.avatars import resolve
+from posebridge.errors import INTERRUPTED_EXIT, UserError, check_output
+from posebridge.progress import Progress
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.protocols import FormatError
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import Skeleton
+from posebridge.core.solver import MAX_SMOOTHING_LAG, SMOOTHING_MODES, Solver, SolverConfig
+from posebridge.protocols.landmarks_file import (LandmarkArrays, LandmarkHeader, LandmarkJournal, ReadReport,
                                       load_landmark_arrays)
-from protocols.pose_file import PoseHeader, PoseJournal, read_pose_file, write_pose_file
+from posebridge.protocols.pose_file import PoseHeader, PoseJournal, read_pose_file, write_pose_file
 
 OUTPUTS = (".landmarks.jsonl", ".pose.jsonl", ".vrma", ".vrm", ".bvh")
 LANDMARK_INPUTS = (".landmarks.jsonl", ".jsonl", ".json")
@@ -110,8 +110,8 @@ def open_inference(input: str, mode: str = "video", fps: float | None = None, th
     cannot be opened.
     """
     try:
-        from bridge.inference import PoseEstimator, sources
-        from bridge.inference.models import ModelsUnavailable
+        from posebridge.inference import PoseEstimator, sources
+        from posebridge.inference.models import ModelsUnavailable
     except ImportError as exc:  # pragma: no cover - only without the inference package
         raise UserError(f"pose inference is not available: {exc}") from None
     try:
@@ -180,15 +180,15 @@ def _write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: P
             for p in poses:
                 j.write(p)
     elif kind == ".vrma":
-        from protocols.vrma import write_vrma
+        from posebridge.protocols.vrma import write_vrma
         write_vrma(path, poses, skel, fps=fps, tolerance_deg=tolerance)
     elif kind == ".vrm":
         if avatar is None:
             raise UserError(".vrm output needs --avatar FILE.vrm (the model to bake the motion into)")
-        from protocols.vrm_bake import write_baked_vrm
+        from posebridge.protocols.vrm_bake import write_baked_vrm
         write_baked_vrm(path, avatar, poses, fps=fps)
     elif kind == ".bvh":
-        from protocols.bvh import write_bvh
+        from posebridge.protocols.bvh import write_bvh
         write_bvh(path, poses, skel, fps=fps)
     else:
         raise UserError(f"{path}: unknown output type; use one of {', '.join(OUTPUTS)}")
@@ -241,7 +241,7 @@ def _convert(args: argparse.Namespace, progress: Progress) -> int:
     cfg = solver_config(args)
     if out_kind == ".vrm" and not args.avatar:
         # Bake into the bundled mannequin, whose skeleton is the default one.
-        from bridge.avatars import DEFAULT_AVATAR
+        from posebridge.avatars import DEFAULT_AVATAR
         args.avatar = str(DEFAULT_AVATAR)
     inp = args.input
     if not Path(inp).exists() and not inp.startswith("camera:"):

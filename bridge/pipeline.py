@@ -41,9 +41,9 @@ from typing import Any, Callable, Generic, Iterable, Protocol, TypeVar
 
 import numpy as np
 
-from core.landmarks import COUNT, LandmarkFrame
-from core.pose import Pose
-from bridge.telemetry import Telemetry
+from posebridge.core.landmarks import COUNT, LandmarkFrame
+from posebridge.core.pose import Pose
+from posebridge.telemetry import Telemetry
 
 log = logging.getLogger("posebridge.pipeline")
 

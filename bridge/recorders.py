@@ -23,12 +23,12 @@ import os
 from pathlib import Path
 from typing import Callable
 
-from core.landmarks import LandmarkFrame
-from core.pose import Pose
-from core.skeleton import Skeleton
-from protocols import FormatError
-from protocols.landmarks_file import LandmarkHeader, LandmarkJournal
-from protocols.pose_file import PoseHeader, PoseJournal
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import Skeleton
+from posebridge.protocols import FormatError
+from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal
+from posebridge.protocols.pose_file import PoseHeader, PoseJournal
 
 SUFFIXES = (".landmarks.jsonl", ".pose.jsonl", ".vrma", ".vrm", ".bvh")
 
@@ -181,16 +181,16 @@ def make_recorders(paths: list[str], *, skeleton: Skeleton, avatar, avatar_label
             elif kind == ".pose.jsonl":
                 made[p] = PoseRecorder(p, PoseHeader(mirror=mirror, avatar=avatar_label), append, step)
             elif kind == ".vrma":
-                write_vrma = _writer("protocols.vrma", "write_vrma", p)
+                write_vrma = _writer("posebridge.protocols.vrma", "write_vrma", p)
                 made[p] = AnimationRecorder(p, lambda path, poses, w=write_vrma: w(path, poses, skeleton))
             elif kind == ".bvh":
-                write_bvh = _writer("protocols.bvh", "write_bvh", p)
+                write_bvh = _writer("posebridge.protocols.bvh", "write_bvh", p)
                 made[p] = AnimationRecorder(p, lambda path, poses, w=write_bvh: w(path, poses, skeleton))
             else:
                 if avatar is None:
                     raise RecorderError(f"cannot record {p}: a baked .vrm needs --avatar FILE.vrm "
                                         f"(or the bundled mannequin, which this install lacks)")
-                bake = _writer("protocols.vrm_bake", "write_baked_vrm", p)
+                bake = _writer("posebridge.protocols.vrm_bake", "write_baked_vrm", p)
                 made[p] = AnimationRecorder(p, lambda path, poses, w=bake: w(path, avatar, poses))
     except RecorderError:
         for r in made.values():

@@ -19,18 +19,18 @@ import threading
 from pathlib import Path
 
 
-from bridge import config as cfgmod
-from bridge import sources as src
-from bridge.avatars import DEFAULT_AVATAR, avatar_file, resolve
-from bridge.errors import USER_ERROR_EXIT, UserError, check_output
-from bridge.pipeline import FnOutput, Pipeline, PipelineConfig
-from bridge.recorders import kind_of, make_recorders
-from bridge.solving import build_solver
-from bridge.telemetry import Telemetry
-from core.solver import MAX_SMOOTHING_LAG, SolverConfig
-from protocols import FormatError
-from protocols.pose_file import PoseHeader
-from protocols.vmc import PROFILES as VMC_PROFILES
+from posebridge import config as cfgmod
+from posebridge import sources as src
+from posebridge.avatars import DEFAULT_AVATAR, avatar_file, resolve
+from posebridge.errors import USER_ERROR_EXIT, UserError, check_output
+from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
+from posebridge.recorders import kind_of, make_recorders
+from posebridge.solving import build_solver
+from posebridge.telemetry import Telemetry
+from posebridge.core.solver import MAX_SMOOTHING_LAG, SolverConfig
+from posebridge.protocols import FormatError
+from posebridge.protocols.pose_file import PoseHeader
+from posebridge.protocols.vmc import PROFILES as VMC_PROFILES
 
 log = logging.getLogger("posebridge.run")
 
@@ -188,7 +188,7 @@ def choose_source(s: cfgmod.RunSettings):
 
 def _open_vmc(targets: list[tuple[str, int]], skeleton, profile: str | None):
     try:
-        from bridge.vmc_sender import VmcSender
+        from posebridge.vmc_sender import VmcSender
     except ImportError as exc:
         raise UserError(f"VMC output is not available in this install ({exc}); use --no-vmc") from None
     try:
@@ -199,7 +199,7 @@ def _open_vmc(targets: list[tuple[str, int]], skeleton, profile: str | None):
 
 def _open_ws(s: cfgmod.RunSettings, host: str, port: int, hello: dict, status):
     try:
-        from bridge.ws_server import WsServer, is_loopback
+        from posebridge.ws_server import WsServer, is_loopback
     except ImportError as exc:
         raise UserError(f"the WebSocket stream is not available in this install ({exc}); use --no-ws") from None
     # The server refuses these too; here the refusal can name the flags that lift it.
@@ -228,7 +228,7 @@ def _load_bake_avatar(s: cfgmod.RunSettings, avatar):
     if avatar is not None or not any(str(p).lower().endswith(".vrm") for p in s.record):
         return avatar
     if DEFAULT_AVATAR.exists():
-        from protocols.vrm import load_avatar
+        from posebridge.protocols.vrm import load_avatar
         return load_avatar(DEFAULT_AVATAR)
     return None
 

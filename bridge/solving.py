@@ -5,8 +5,8 @@ from __future__ import annotations
 import sys
 import threading
 
-from core.skeleton import Skeleton
-from core.solver import Solver, SolverConfig
+from posebridge.core.skeleton import Skeleton
+from posebridge.core.solver import Solver, SolverConfig
 
 #: Building a Solver from numba's cache takes well under this (seconds); past it, say why.
 NOTICE_AFTER_S = 1.0

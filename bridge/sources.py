@@ -23,14 +23,15 @@ import os
 from pathlib import Path
 from typing import Any, Iterator, Protocol
 
-from core.landmarks import LandmarkFrame
-from protocols import FormatError
-from protocols.landmarks_file import ReadReport, load_landmarks
+from posebridge import recordings
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.protocols import FormatError
+from posebridge.protocols.landmarks_file import ReadReport, load_landmarks
 
 log = logging.getLogger("posebridge.sources")
 
 #: The bundled sample replayed when no camera opens (see recordings/NOTICE).
-SAMPLE_RECORDING = Path(__file__).resolve().parents[1] / "recordings" / "sample.landmarks.jsonl"
+SAMPLE_RECORDING = Path(recordings.__file__).resolve().parent / "sample.landmarks.jsonl"
 
 LANDMARK_SUFFIXES = (".jsonl", ".json")
 
@@ -149,11 +150,11 @@ class ImageSource:
     def open(self) -> None:
         self.close()
         try:
-            mod = importlib.import_module("bridge.inference.sources")
+            mod = importlib.import_module("posebridge.inference.sources")
             opener = mod.open_frame_source
         except (ImportError, AttributeError) as exc:
             raise SourceUnavailable(f"cannot read {self.name}: video/camera input is not available in this "
-                                    f"install (bridge.inference.sources: {exc})") from None
+                                    f"install (posebridge.inference.sources: {exc})") from None
         self._it = iter(opener(self.name, self.fps))
 
     def read(self) -> tuple[float, Any] | None:
@@ -179,7 +180,7 @@ def load_estimator(mode: str | None, threads: int | None, provider: str | None, 
     """``bridge.inference.PoseEstimator`` built with the given options (those left None use its
     defaults). Raises SourceUnavailable with the reason when inference cannot run here."""
     try:
-        from bridge.inference import PoseEstimator
+        from posebridge.inference import PoseEstimator
     except ImportError as exc:
         raise SourceUnavailable(f"pose inference is not available in this install ({exc})") from None
     kw = {k: v for k, v in (("mode", mode), ("threads", threads), ("provider", provider)) if v is not None}

@@ -25,8 +25,8 @@ from collections import Counter, deque
 from dataclasses import dataclass, field
 from typing import TextIO
 
-from bridge.errors import UserError
-from protocols.vmc import (BLEND_APPLY, BLEND_VAL, BONE_POS, DEFAULT_PORT, OK, ROOT_POS, TIME,
+from posebridge.errors import UserError
+from posebridge.protocols.vmc import (BLEND_APPLY, BLEND_VAL, BONE_POS, DEFAULT_PORT, OK, ROOT_POS, TIME,
                            VmcDatagram, read_datagram)
 
 #: Seconds between redraws on a terminal, between plain lines otherwise.

@@ -11,10 +11,10 @@ import socket
 import time
 from dataclasses import dataclass
 
-from bridge.errors import UserError
-from core.pose import Pose
-from core.skeleton import Skeleton
-from protocols.vmc import DEFAULT_PORT, VmcEncoder, VmcProfile
+from posebridge.errors import UserError
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import Skeleton
+from posebridge.protocols.vmc import DEFAULT_PORT, VmcEncoder, VmcProfile
 
 log = logging.getLogger("posebridge.vmc")
 

@@ -38,9 +38,9 @@ from websockets.datastructures import Headers
 from websockets.exceptions import ConnectionClosed
 from websockets.http11 import Request, Response
 
-from bridge.errors import UserError
-from core.pose import Pose
-from protocols import ws_messages
+from posebridge.errors import UserError
+from posebridge.core.pose import Pose
+from posebridge.protocols import ws_messages
 
 log = logging.getLogger("posebridge.ws")
 

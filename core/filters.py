@@ -9,7 +9,7 @@ import math
 import numpy as np
 from numba import njit
 
-from core import jit_cache
+from posebridge.core import jit_cache
 
 jit_cache.install()     # before any @njit(cache=True): the cache is keyed on all of core's compiled sources
 

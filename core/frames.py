@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from core.landmarks import MIRROR
+from posebridge.core.landmarks import MIRROR
 
 _MP_TO_VRM1 = np.array([1.0, -1.0, -1.0])
 

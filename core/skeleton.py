@@ -14,9 +14,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from core import landmarks as L
-from core import quat
-from core.bones import BONES, effective_parent
+from posebridge.core import landmarks as L
+from posebridge.core import quat
+from posebridge.core.bones import BONES, effective_parent
 
 #: Adult proportions (about 1.70 m tall), VRM1 normalized T-pose, metres.
 DEFAULT_JOINTS: dict[str, tuple[float, float, float]] = {
@@ -186,7 +186,7 @@ def build_skeleton(joints: dict[str, np.ndarray | tuple], label: str = "avatar")
                            "leftFoot", "rightUpperLeg", "rightLowerLeg", "rightFoot") if n not in j]
     if missing:
         raise ValueError(f"skeleton lacks required bones: {', '.join(missing)}")
-    from core.bones import SOLVED
+    from posebridge.core.bones import SOLVED
     names = tuple(b.name for b in BONES if b.name in j and b.name in SOLVED)
     present = frozenset(names)
     parents = np.array([names.index(p) if (p := effective_parent(n, present)) else -1 for n in names])

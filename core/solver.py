@@ -41,14 +41,14 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from core import filters, jit_cache
-from core import landmarks as L
-from core.bones import SOLVED
-from core.landmarks import MIRROR, LandmarkFrame
-from core.pose import Pose
-from core.quat import (conj_mul_parts, from_matrix_parts, mul_parts, power_parts, rotate_parts,
+from posebridge.core import filters, jit_cache
+from posebridge.core import landmarks as L
+from posebridge.core.bones import SOLVED
+from posebridge.core.landmarks import MIRROR, LandmarkFrame
+from posebridge.core.pose import Pose
+from posebridge.core.quat import (conj_mul_parts, from_matrix_parts, mul_parts, power_parts, rotate_parts,
                        twist_parts)
-from core.skeleton import Skeleton
+from posebridge.core.skeleton import Skeleton
 
 jit_cache.install()     # before any @njit(cache=True): the cache is keyed on all of core's compiled sources
 

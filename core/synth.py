@@ -7,10 +7,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from core import landmarks as L
-from core import quat
-from core.frames import vrm1_to_mediapipe
-from core.skeleton import Skeleton, forward_kinematics, landmarks_from_world
+from posebridge.core import landmarks as L
+from posebridge.core import quat
+from posebridge.core.frames import vrm1_to_mediapipe
+from posebridge.core.skeleton import Skeleton, forward_kinematics, landmarks_from_world
 
 X, Y, Z = np.eye(3)
 

@@ -19,12 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-from core import quat
-from core.pose import Pose
-from core.skeleton import Skeleton
-from protocols import FormatError
-from protocols.glb import write_atomic
-from protocols.vrma import pose_tracks
+from posebridge.core import quat
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import Skeleton
+from posebridge.protocols import FormatError
+from posebridge.protocols.glb import write_atomic
+from posebridge.protocols.vrma import pose_tracks
 
 #: posebridge's BVH unit: centimetres per metre.
 CM_PER_M = 100.0

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from protocols import FormatError
+from posebridge.protocols import FormatError
 
 MAGIC = 0x46546C67  # "glTF"
 CHUNK_JSON = 0x4E4F534A

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Iterator
 
-from protocols import FormatError
+from posebridge.protocols import FormatError
 
 
 def json_line(obj: dict) -> str:

@@ -17,9 +17,9 @@ from typing import Iterator
 import numpy as np
 import orjson
 
-from core.landmarks import COUNT, LandmarkFrame, as_rows
-from protocols import FormatError
-from protocols.journal import JsonlJournal
+from posebridge.core.landmarks import COUNT, LandmarkFrame, as_rows
+from posebridge.protocols import FormatError
+from posebridge.protocols.journal import JsonlJournal
 
 FORMAT = "posebridge.landmarks"
 VERSION = 1

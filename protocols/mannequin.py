@@ -1,6 +1,6 @@
 """Generate posebridge's default avatar: a box mannequin VRM 1.0 on ``core.skeleton.default_skeleton()``.
 
-    python -m protocols.mannequin OUT.vrm
+    python -m posebridge.protocols.mannequin OUT.vrm
 
 Frame of reference: VRM 1.0 file space = VRM1 normalized (right-handed, +Y up, faces +Z, +X = the
 avatar's left, metres), T-pose, feet on y = 0. Every humanoid bone node has identity rotation and
@@ -19,9 +19,9 @@ import sys
 
 import numpy as np
 
-from core.bones import BONES, effective_parent
-from core.skeleton import DEFAULT_JOINTS, Skeleton, default_skeleton
-from protocols.glb import BufferBuilder, Glb, write_atomic
+from posebridge.core.bones import BONES, effective_parent
+from posebridge.core.skeleton import DEFAULT_JOINTS, Skeleton, default_skeleton
+from posebridge.protocols.glb import BufferBuilder, Glb, write_atomic
 
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 
@@ -214,7 +214,7 @@ def write_mannequin(path: str | os.PathLike, skel: Skeleton | None = None) -> No
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) != 1 or argv[0].startswith("-"):
-        print("usage: python -m protocols.mannequin OUT.vrm", file=sys.stderr)
+        print("usage: python -m posebridge.protocols.mannequin OUT.vrm", file=sys.stderr)
         return 2
     write_mannequin(argv[0])
     print(f"wrote {argv[0]}")

@@ -14,11 +14,11 @@ from pathlib import Path
 import numpy as np
 import orjson
 
-from core.bones import BY_NAME, POSE_MINIMUM
-from core.pose import Pose
-from protocols import FormatError
-from protocols.journal import JsonlJournal, json_line
-from protocols.landmarks_file import ReadReport
+from posebridge.core.bones import BY_NAME, POSE_MINIMUM
+from posebridge.core.pose import Pose
+from posebridge.protocols import FormatError
+from posebridge.protocols.journal import JsonlJournal, json_line
+from posebridge.protocols.landmarks_file import ReadReport
 
 FORMAT = "posebridge.pose"
 VERSION = 1

@@ -44,10 +44,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core.bones import UNITY_NAME
-from core.frames import vrm1_to_unity_position, vrm1_to_unity_rotation
-from core.pose import Pose
-from core.skeleton import Skeleton
+from posebridge.core.bones import UNITY_NAME
+from posebridge.core.frames import vrm1_to_unity_position, vrm1_to_unity_rotation
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import Skeleton
 
 #: Keep every datagram within one Ethernet MTU (INTEROP.md: ~1500 bytes).
 MAX_DATAGRAM = 1500

@@ -12,12 +12,12 @@ from pathlib import Path
 
 import numpy as np
 
-from core import quat
-from core.bones import BY_NAME
-from core.frames import vrm0_to_vrm1_position
-from core.skeleton import Skeleton, build_skeleton
-from protocols import FormatError
-from protocols.glb import Glb, read_glb
+from posebridge.core import quat
+from posebridge.core.bones import BY_NAME
+from posebridge.core.frames import vrm0_to_vrm1_position
+from posebridge.core.skeleton import Skeleton, build_skeleton
+from posebridge.protocols import FormatError
+from posebridge.protocols.glb import Glb, read_glb
 
 #: VRM 0.x thumb names → VRM 1.0 (the thumb shifts one joint).
 VRM0_TO_VRM1 = {

@@ -18,13 +18,13 @@ import os
 
 import numpy as np
 
-from core import quat
-from core.frames import vrm1_to_vrm0_position, vrm1_to_vrm0_rotation
-from core.pose import Pose
-from protocols import FormatError
-from protocols.glb import BufferBuilder, write_atomic
-from protocols.vrm import Avatar
-from protocols.vrma import add_animation, pose_tracks
+from posebridge.core import quat
+from posebridge.core.frames import vrm1_to_vrm0_position, vrm1_to_vrm0_rotation
+from posebridge.core.pose import Pose
+from posebridge.protocols import FormatError
+from posebridge.protocols.glb import BufferBuilder, write_atomic
+from posebridge.protocols.vrm import Avatar
+from posebridge.protocols.vrma import add_animation, pose_tracks
 
 ANIMATION_NAME = "posebridge"
 

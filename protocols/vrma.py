@@ -14,11 +14,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from core import quat
-from core.pose import Pose
-from core.skeleton import Skeleton
-from protocols import FormatError
-from protocols.glb import BufferBuilder, Glb, write_atomic
+from posebridge.core import quat
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import Skeleton
+from posebridge.protocols import FormatError
+from posebridge.protocols.glb import BufferBuilder, Glb, write_atomic
 
 GENERATOR = "posebridge"
 EXTENSION = "VRMC_vrm_animation"

@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import json
 
-from core.pose import Pose
-from protocols import FormatError
-from protocols.pose_file import FORMAT, PoseHeader, pose_from_json, pose_to_json
+from posebridge.core.pose import Pose
+from posebridge.protocols import FormatError
+from posebridge.protocols.pose_file import FORMAT, PoseHeader, pose_from_json, pose_to_json
 
 _SEPARATORS = (",", ":")
 

@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from core.landmarks import LandmarkFrame
-from protocols.landmarks_file import LandmarkHeader, LandmarkJournal, read_landmark_file
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal, read_landmark_file
 
 HERE = Path(__file__).resolve().parent
 ORACLE = HERE.parent / "tests" / "fixtures" / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"

@@ -18,13 +18,13 @@ from pathlib import Path
 
 import numpy as np
 
-from core import landmarks as L
-from core import quat
-from core.frames import vrm1_to_mediapipe
-from core.landmarks import LandmarkFrame
-from core.skeleton import HEAD_MARKERS, Skeleton, forward_kinematics
-from core.solver import SolverConfig, solve_batch
-from core.synth import pose_landmarks, random_motion, with_visibility
+from posebridge.core import landmarks as L
+from posebridge.core import quat
+from posebridge.core.frames import vrm1_to_mediapipe
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.core.skeleton import HEAD_MARKERS, Skeleton, forward_kinematics
+from posebridge.core.solver import SolverConfig, solve_batch
+from posebridge.core.synth import pose_landmarks, random_motion, with_visibility
 
 LIMBS = ("leftUpperArm", "leftLowerArm", "leftHand", "rightUpperArm", "rightLowerArm", "rightHand",
          "leftUpperLeg", "leftLowerLeg", "leftFoot", "rightUpperLeg", "rightLowerLeg", "rightFoot")
@@ -298,7 +298,7 @@ def mocap_landmarks(clip: str = "cmu_01_01") -> MocapLandmarks:
     with :data:`LEG_LENGTH` legs. Hands and feet carry :data:`HAND_POINTS` / :data:`FOOT_POINTS` in
     their T-pose frame: the mocap joint's rest frame turned (shortest arc) so that the hand lies
     along ±X, or (about +Y) so that the foot heads along +Z; the face is HEAD_MARKERS on the head."""
-    from protocols.bvh import read_bvh
+    from posebridge.protocols.bvh import read_bvh
 
     rig = RIGS[clip]
     bvh = read_bvh(FIXTURES / "mocap" / rig.file)
@@ -365,8 +365,8 @@ def motions(skel: Skeleton) -> list[Motion]:
 
 def skeletons() -> dict[str, Skeleton]:
     """The default skeleton and the fixture avatars', by name."""
-    from core.skeleton import default_skeleton
-    from protocols.vrm import load_avatar
+    from posebridge.core.skeleton import default_skeleton
+    from posebridge.protocols.vrm import load_avatar
 
     out = {"default": default_skeleton()}
     out.update({f: load_avatar(FIXTURES / "avatars" / f).skeleton for f in AVATAR_FILES})

@@ -29,7 +29,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))        # core, prot
 import numpy as np  # noqa: E402
 
 import solver_eval as E  # noqa: E402
-from core.solver import MAX_SMOOTHING_LAG, SMOOTHING_MODES, SolverConfig  # noqa: E402
+from posebridge.core.solver import MAX_SMOOTHING_LAG, SMOOTHING_MODES, SolverConfig  # noqa: E402
 
 COLUMNS = (("long", "dir.long.med"), ("p95", "dir.long.p95"), ("ends", "dir.ends.med"), ("p95", "dir.ends.p95"),
            ("hinge", "hinge.med"), ("pure", "purity.med"), ("p95", "purity.p95"),

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from bridge import bench_inference, bench_outputs, bench_pipeline, bench_recording, bench_solver
+from posebridge import bench_inference, bench_outputs, bench_pipeline, bench_recording, bench_solver
 
 ROOT = Path(__file__).resolve().parents[1]
 BENCHES = {"inference": bench_inference, "pipeline": bench_pipeline, "vrma": bench_recording,

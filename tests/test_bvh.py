@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from anim_helpers import FIXTURES, VRM1_AVATAR
-from bridge.bench_recording import synthetic_poses
-from core import quat
-from core.skeleton import default_skeleton, forward_kinematics
-from protocols import FormatError
-from protocols.bvh import CM_PER_M, read_bvh, write_bvh, zxy_euler
-from protocols.vrm import load_avatar
+from posebridge.bench_recording import synthetic_poses
+from posebridge.core import quat
+from posebridge.core.skeleton import default_skeleton, forward_kinematics
+from posebridge.protocols import FormatError
+from posebridge.protocols.bvh import CM_PER_M, read_bvh, write_bvh, zxy_euler
+from posebridge.protocols.vrm import load_avatar
 
 bvhio = pytest.importorskip("bvhio")
 

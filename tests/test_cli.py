@@ -14,14 +14,14 @@ from pathlib import Path
 
 import pytest
 
-from bridge import cli
+from posebridge import cli
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMANDS = ["run", "convert", "bench", "models", "vmc"]
 
 
 def posebridge(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "bridge.cli", *args], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "posebridge.cli", *args], capture_output=True, text=True,
                           cwd=ROOT, timeout=120)
 
 

@@ -9,14 +9,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from protocols.pose_file import read_pose_file
+from posebridge.protocols.pose_file import read_pose_file
 
 FIXTURES = Path(__file__).with_name("fixtures")
 ORACLE = FIXTURES / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"
 
 
 def posebridge(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "bridge.cli", *args], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "posebridge.cli", *args], capture_output=True, text=True,
                           cwd=cwd or Path(__file__).resolve().parents[1], timeout=120)
 
 
@@ -118,7 +118,7 @@ def test_broken_avatars_are_one_line(tmp_path):
     bad.write_bytes(robot[: len(robot) // 2])
     assert "truncated" in one_error_line(posebridge("convert", str(ORACLE), "-o", str(tmp_path / "o.pose.jsonl"), "--avatar", str(bad)))
     # A VRM whose humanoid is the wrong JSON type.
-    from protocols.glb import parse_glb
+    from posebridge.protocols.glb import parse_glb
     glb = parse_glb(robot)
     glb.json["extensions"]["VRMC_vrm"]["humanoid"] = []
     bad.write_bytes(glb.to_bytes())
@@ -126,7 +126,7 @@ def test_broken_avatars_are_one_line(tmp_path):
 
 
 def test_an_avatar_without_chest_or_neck_still_writes_the_contract_bones(tmp_path):
-    from protocols.glb import parse_glb
+    from posebridge.protocols.glb import parse_glb
     robot = (Path(__file__).with_name("fixtures") / "avatars" / "addon_debug_robot_vrm1.vrm").read_bytes()
     glb = parse_glb(robot)
     hb = glb.json["extensions"]["VRMC_vrm"]["humanoid"]["humanBones"]

@@ -19,14 +19,14 @@ import numpy as np
 from pythonosc.osc_bundle import OscBundle
 from pythonosc.osc_message import OscMessage
 
-from bridge.pipeline import FnOutput, Pipeline, PipelineConfig
-from bridge.sources import SAMPLE_RECORDING, LandmarkReplay
-from bridge.telemetry import Telemetry
-from core import quat
-from core.landmarks import LandmarkFrame
-from core.skeleton import default_skeleton
-from core.solver import Solver, SolverConfig
-from protocols.landmarks_file import LandmarkHeader, LandmarkJournal, read_landmark_file
+from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
+from posebridge.sources import SAMPLE_RECORDING, LandmarkReplay
+from posebridge.telemetry import Telemetry
+from posebridge.core import quat
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.core.skeleton import default_skeleton
+from posebridge.core.solver import Solver, SolverConfig
+from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal, read_landmark_file
 
 SKEL = default_skeleton()
 FRAMES = read_landmark_file(SAMPLE_RECORDING)[1]
@@ -247,7 +247,7 @@ def _osc_messages(dgram: bytes):
 
 
 def test_vmc_target_down_does_not_affect_the_loop_or_other_targets(tmp_path):
-    from bridge.vmc_sender import VmcSender
+    from posebridge.vmc_sender import VmcSender
     from test_run import Receiver
     rx = Receiver()
     vmc = VmcSender([("127.0.0.1", _refused_port()), ("127.0.0.1", rx.port), ("127.0.0.1", _refused_port())], SKEL)
@@ -274,7 +274,7 @@ def test_vmc_target_down_does_not_affect_the_loop_or_other_targets(tmp_path):
 
 def test_websocket_clients_vanishing_do_not_affect_the_loop():
     import websockets.sync.client as wsc
-    from bridge.ws_server import WsServer
+    from posebridge.ws_server import WsServer
     server = WsServer("127.0.0.1", 0, None, {"format": "posebridge.pose", "version": 1}, None).start()
     keep_frames = []
     stop = threading.Event()

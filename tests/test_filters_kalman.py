@@ -21,8 +21,8 @@ import pytest
 from filterpy.common import Q_continuous_white_noise
 from filterpy.kalman import KalmanFilter
 
-from core import filters as kf
-from core.filters import (GAP_COL, MAX_GAP_S, P_COL, PVV_COL, PXV_COL, PXX_COL,
+from posebridge.core import filters as kf
+from posebridge.core.filters import (GAP_COL, MAX_GAP_S, P_COL, PVV_COL, PXV_COL, PXX_COL,
                           START_VELOCITY_VAR, STATE_COLS, V_COL)
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -301,7 +301,7 @@ import numpy as np
 sys.path.insert(0, {root!r})
 sys.path.insert(0, {tests!r})
 from test_filters_kalman import _data, _causal
-from core import filters as kf
+from posebridge.core import filters as kf
 t, Z, R, q = _data(7, N=40, n=4)
 c = _causal(t, Z, R, q)
 o = np.empty(Z.shape)
@@ -351,7 +351,7 @@ def test_a_jump_restarts_instead_of_being_smoothed_across():
     """A measurement more than MAX_JUMP_M from its prediction (a teleport: a tracking glitch, a cut,
     a mocap clip's T-pose first frame) restarts the coordinate: the causal output takes it as is,
     and the offline smoother treats the frames before and after it as two independent runs."""
-    from core.filters import MAX_JUMP_M, kalman_state, kalman_step, rts_smooth
+    from posebridge.core.filters import MAX_JUMP_M, kalman_state, kalman_step, rts_smooth
     rng = np.random.default_rng(3)
     N = 40
     t = np.arange(N) / 30.0

@@ -16,13 +16,13 @@ import cv2
 import numpy as np
 import pytest
 
-from bridge import bench_inference
-from bridge.inference import detector, models, sources
-from bridge.cli import main as posebridge
-from bridge.inference.graph import PoseEstimator
-from bridge.inference.landmarker import PoseLandmarker
-from protocols import FormatError
-from protocols.landmarks_file import read_landmark_file
+from posebridge import bench_inference
+from posebridge.inference import detector, models, sources
+from posebridge.cli import main as posebridge
+from posebridge.inference.graph import PoseEstimator
+from posebridge.inference.landmarker import PoseLandmarker
+from posebridge.protocols import FormatError
+from posebridge.protocols.landmarks_file import read_landmark_file
 
 FIXTURES = Path(__file__).with_name("fixtures")
 FOOTAGE = FIXTURES / "footage"                      # the stills
@@ -86,7 +86,7 @@ def test_onnx_boundary_keeps_nhwc_and_tflite_names(model_paths):
 
 
 def test_loading_needs_no_converter():
-    code = ("import sys; from bridge.inference.graph import PoseEstimator; PoseEstimator(mode='image'); "
+    code = ("import sys; from posebridge.inference.graph import PoseEstimator; PoseEstimator(mode='image'); "
             "bad = sorted(m for m in ('onnx', 'tflite') if m in sys.modules); print(bad); sys.exit(bool(bad))")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stdout + proc.stderr
@@ -328,7 +328,7 @@ _OPENCV4_CROPS = [
 def test_crop_is_bit_exact_with_opencv4_warp(roi_px, size, border, sha, total):
     import hashlib
 
-    from bridge.inference import roi
+    from posebridge.inference import roi
 
     img = np.random.RandomState(0).randint(0, 256, (480, 640, 3)).astype(np.uint8)
     mode = cv2.BORDER_CONSTANT if border == "zero" else cv2.BORDER_REPLICATE

@@ -13,13 +13,13 @@ import json
 import numpy as np
 import pytest
 
-from core.landmarks import LandmarkFrame
-from core.pose import Pose
-from core.skeleton import default_skeleton
-from core.synth import pose_landmarks, random_poses, with_visibility
-from protocols.landmarks_file import (LandmarkArrays, LandmarkHeader, LandmarkJournal, ReadReport,
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import default_skeleton
+from posebridge.core.synth import pose_landmarks, random_poses, with_visibility
+from posebridge.protocols.landmarks_file import (LandmarkArrays, LandmarkHeader, LandmarkJournal, ReadReport,
                                       read_landmark_arrays, read_landmark_file, read_landmark_file_by_lines)
-from protocols.pose_file import PoseHeader, PoseJournal, read_pose_file, write_pose_file
+from posebridge.protocols.pose_file import PoseHeader, PoseJournal, read_pose_file, write_pose_file
 
 
 def synthetic_frames(n: int, seed: int = 0) -> list[LandmarkFrame]:

@@ -8,22 +8,22 @@ import sys
 import numpy as np
 
 from anim_helpers import ROOT, assert_valid, node, validate
-from bridge.avatars import DEFAULT_AVATAR
-from core.bones import SOLVED
-from core.skeleton import default_skeleton
-from protocols.glb import read_glb
-from protocols.mannequin import build_mannequin
-from protocols.vrm import load_avatar, node_transforms
+from posebridge.avatars import DEFAULT_AVATAR
+from posebridge.core.bones import SOLVED
+from posebridge.core.skeleton import default_skeleton
+from posebridge.protocols.glb import read_glb
+from posebridge.protocols.mannequin import build_mannequin
+from posebridge.protocols.vrm import load_avatar, node_transforms
 
 
 def test_committed_file_is_what_the_generator_builds(tmp_path):
     out = tmp_path / "m.vrm"
-    r = subprocess.run([sys.executable, "-m", "protocols.mannequin", str(out)], cwd=ROOT, capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-m", "posebridge.protocols.mannequin", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert out.read_bytes() == DEFAULT_AVATAR.read_bytes() == build_mannequin().to_bytes(), \
-        "bridge/data/mannequin.vrm is stale: run `python -m protocols.mannequin bridge/data/mannequin.vrm`"
+        "bridge/data/mannequin.vrm is stale: run `python -m posebridge.protocols.mannequin bridge/data/mannequin.vrm`"
     assert len(out.read_bytes()) < 100_000
-    bad = subprocess.run([sys.executable, "-m", "protocols.mannequin"], cwd=ROOT, capture_output=True, text=True)
+    bad = subprocess.run([sys.executable, "-m", "posebridge.protocols.mannequin"], cwd=ROOT, capture_output=True, text=True)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "Traceback" not in bad.stderr
 
 

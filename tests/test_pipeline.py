@@ -14,17 +14,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bridge import config as cfgmod
-from bridge.pipeline import Closed, LatestSlot, Pipeline, PipelineConfig
-from bridge.recorders import make_recorders
-from bridge.run import add_run_arguments
-from bridge.sources import SAMPLE_RECORDING, LandmarkReplay
-from bridge.telemetry import Telemetry
-from core.skeleton import default_skeleton
-from core.solver import Solver, SolverConfig
-from protocols import FormatError
-from protocols.landmarks_file import LandmarkJournal, read_landmark_file
-from protocols.pose_file import read_pose_file
+from posebridge import config as cfgmod
+from posebridge.pipeline import Closed, LatestSlot, Pipeline, PipelineConfig
+from posebridge.recorders import make_recorders
+from posebridge.run import add_run_arguments
+from posebridge.sources import SAMPLE_RECORDING, LandmarkReplay
+from posebridge.telemetry import Telemetry
+from posebridge.core.skeleton import default_skeleton
+from posebridge.core.solver import Solver, SolverConfig
+from posebridge.protocols import FormatError
+from posebridge.protocols.landmarks_file import LandmarkJournal, read_landmark_file
+from posebridge.protocols.pose_file import read_pose_file
 
 SKEL = default_skeleton()
 

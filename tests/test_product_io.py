@@ -19,29 +19,26 @@ import re
 import select
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import textwrap
-import threading
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
-from pythonosc.osc_bundle import OscBundle
-from pythonosc.osc_message import OscMessage
 
-from bridge.avatars import DEFAULT_AVATAR
-from bridge.sources import SAMPLE_RECORDING, LandmarkReplay
-from core.bones import UNITY_NAME
-from core.skeleton import default_skeleton
-from protocols.landmarks_file import LandmarkHeader, LandmarkJournal, ReadReport, read_landmark_file
-from protocols.pose_file import read_pose_file
+from posebridge.avatars import DEFAULT_AVATAR
+from posebridge.sources import SAMPLE_RECORDING, LandmarkReplay
+from posebridge.core.bones import UNITY_NAME
+from posebridge.core.skeleton import default_skeleton
+from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal, ReadReport, read_landmark_file
+from posebridge.protocols.pose_file import read_pose_file
+from test_run import Receiver as _RunReceiver
 
 ROOT = Path(__file__).resolve().parents[1]
 SQUATS_VIDEO = ROOT / "recordings" / "pose_squats.mp4"      # ships with the repository (recordings/NOTICE)
-EXE = [sys.executable, "-m", "bridge.cli"]
+EXE = [sys.executable, "-m", "posebridge.cli"]
 SAMPLE = read_landmark_file(SAMPLE_RECORDING)[1]
 
 
@@ -62,47 +59,18 @@ def _one_error_line(p: subprocess.CompletedProcess) -> str:
     return lines[0]
 
 
-class Receiver:
-    """A UDP port collecting OSC messages (python-osc parses; bundles may nest)."""
-
-    def __init__(self):
-        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4 << 20)
-        self.sock.bind(("127.0.0.1", 0))
-        self.sock.settimeout(0.2)
-        self.port = self.sock.getsockname()[1]
-        self.messages: list[OscMessage] = []
-        self._stop = threading.Event()
-        self._th = threading.Thread(target=self._run, daemon=True)
-        self._th.start()
-
-    def _run(self):
-        while not self._stop.is_set():
-            try:
-                d = self.sock.recv(65536)
-            except OSError:
-                continue
-            self.messages += list(_messages(d))
+class Receiver(_RunReceiver):
+    """test_run's loopback OSC receiver, counting VMC frames and bone names."""
 
     def close(self):
         time.sleep(0.2)   # the last datagrams of a run that just exited
-        self._stop.set()
-        self._th.join()
-        self.sock.close()
+        super().close()
 
     def frames(self) -> int:
-        return sum(1 for m in self.messages if m.address == "/VMC/Ext/T")
+        return sum(1 for _, m in self.messages if m.address == "/VMC/Ext/T")
 
     def bones(self) -> set[str]:
-        return {m.params[0] for m in self.messages if m.address == "/VMC/Ext/Bone/Pos"}
-
-
-def _messages(d: bytes):
-    if OscBundle.dgram_is_bundle(d):
-        for c in OscBundle(d):
-            yield from (_messages(c.dgram) if isinstance(c, OscBundle) else [c])
-    else:
-        yield OscMessage(d)
+        return {m.params[0] for _, m in self.messages if m.address == "/VMC/Ext/Bone/Pos"}
 
 
 def _median_fps(t) -> float:
@@ -175,10 +143,10 @@ def test_a_recording_of_a_video_replays(tmp_path):
 FAKE_CAMERA = textwrap.dedent("""
     import sys, time
     import numpy as np
-    import bridge.inference.sources as isrc
-    import bridge.sources as bsrc
-    from core.landmarks import LandmarkFrame
-    from protocols.landmarks_file import read_landmark_file
+    import posebridge.inference.sources as isrc
+    import posebridge.sources as bsrc
+    from posebridge.core.landmarks import LandmarkFrame
+    from posebridge.protocols.landmarks_file import read_landmark_file
 
     SAMPLE = read_landmark_file(bsrc.SAMPLE_RECORDING)[1]
     real_open = isrc.open_frame_source
@@ -202,9 +170,9 @@ FAKE_CAMERA = textwrap.dedent("""
 
     isrc.open_frame_source = fake_open
     bsrc.load_estimator = lambda *a, **k: FakeEstimator()          # run
-    import bridge.inference
-    bridge.inference.PoseEstimator = lambda **kw: FakeEstimator()  # convert
-    from bridge.cli import main
+    import posebridge.inference
+    posebridge.inference.PoseEstimator = lambda **kw: FakeEstimator()  # convert
+    from posebridge.cli import main
     sys.exit(main(sys.argv[1:]))
 """)
 
@@ -310,7 +278,7 @@ def test_a_config_file_is_an_input(files):
 def test_overwrite_replaces_the_file(files):
     p = _posebridge("convert", str(SAMPLE_RECORDING), "-o", "old.vrma", "--overwrite", cwd=files)
     assert p.returncode == 0, p.stderr
-    from protocols.glb import read_glb
+    from posebridge.protocols.glb import read_glb
     assert "VRMC_vrm_animation" in read_glb(files / "old.vrma").json["extensions"]
     p = _posebridge("run", "--source", str(SAMPLE_RECORDING), "--duration", "1", "--no-ws", "--no-vmc",
                     "--record", "existing.landmarks.jsonl", "--overwrite", cwd=files)
@@ -494,7 +462,7 @@ def test_progress_line_itself():
         def __call__(self):
             return self.now
 
-    from bridge.progress import Progress
+    from posebridge.progress import Progress
     clock, screen = Clock(), io.StringIO()
     bar = Progress(screen, tty=True, clock=clock)
     bar.stage("inference", total=900, counting=True)
@@ -544,8 +512,8 @@ def test_user_errors_are_one_line_and_exit_2(tmp_path, args, needles):
 
 
 def test_help_lists_the_choices(tmp_path):
-    from bridge.inference.runtime import PROVIDERS
-    from protocols.vmc import PROFILES
+    from posebridge.inference.runtime import PROVIDERS
+    from posebridge.protocols.vmc import PROFILES
     # The options' descriptions (after the usage lines), whitespace joined as argparse wraps it.
     run = " ".join(_posebridge("run", "--help", cwd=tmp_path).stdout.split()).split("options:")[1]
     convert = " ".join(_posebridge("convert", "--help", cwd=tmp_path).stdout.split()).split("options:")[1]

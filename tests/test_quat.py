@@ -1,10 +1,10 @@
-"""core.quat's scalar form (the solver step's compiled quaternion functions) against its array
+"""posebridge.core.quat's scalar form (the solver step's compiled quaternion functions) against its array
 functions."""
 from __future__ import annotations
 
 import numpy as np
 
-from core import quat
+from posebridge.core import quat
 
 
 def test_scalar_form_matches_the_array_functions():

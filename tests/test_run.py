@@ -25,17 +25,17 @@ import pytest
 from pythonosc.osc_bundle import OscBundle
 from pythonosc.osc_message import OscMessage
 
-from bridge.sources import SAMPLE_RECORDING
-from core.bones import UNITY_NAME
-from core.skeleton import default_skeleton
-from protocols.glb import read_glb
-from protocols.landmarks_file import ReadReport, read_landmark_file
-from protocols.pose_file import read_pose_file
+from posebridge.sources import SAMPLE_RECORDING
+from posebridge.core.bones import UNITY_NAME
+from posebridge.core.skeleton import default_skeleton
+from posebridge.protocols.glb import read_glb
+from posebridge.protocols.landmarks_file import ReadReport, read_landmark_file
+from posebridge.protocols.pose_file import read_pose_file
 
 ROOT = Path(__file__).resolve().parents[1]
 FIXTURES = ROOT / "tests" / "fixtures"
 SQUATS_VIDEO = ROOT / "recordings" / "pose_squats.mp4"   # ships as the benches' default footage
-EXE = [sys.executable, "-m", "bridge.cli"]
+EXE = [sys.executable, "-m", "posebridge.cli"]
 SAMPLE = read_landmark_file(SAMPLE_RECORDING)[1]
 
 
@@ -180,7 +180,7 @@ def test_embedded_default_streams_the_sample_and_serves_the_viewer(tmp_path):
 
 def test_avatar_flag_drives_the_skeleton_and_the_viewer_file(tmp_path):
     """--avatar: VMC carries exactly the avatar's solved bones, the viewer serves that very file."""
-    from protocols.vrm import load_avatar
+    from posebridge.protocols.vrm import load_avatar
     avatar = FIXTURES / "avatars" / "addon_minimal_vrm0.vrm"
     rx = Receiver()
     p = _start(["run", "--source", str(SAMPLE_RECORDING), "--avatar", str(avatar), "--vmc", f"127.0.0.1:{rx.port}",
@@ -389,7 +389,7 @@ def test_a_failed_start_leaves_earlier_recordings_alone(tmp_path):
         busy.bind(("127.0.0.1", 0))
         busy.listen()
         port = busy.getsockname()[1]
-        p = subprocess.run([sys.executable, "-m", "bridge.cli", "run", "--source", str(SAMPLE_RECORDING), "--no-vmc",
+        p = subprocess.run([sys.executable, "-m", "posebridge.cli", "run", "--source", str(SAMPLE_RECORDING), "--no-vmc",
                             "--ws", f"127.0.0.1:{port}", "--record", str(keep)],
                            capture_output=True, text=True, cwd=ROOT, env=_env(), timeout=60)
     assert p.returncode != 0 and "Traceback" not in p.stderr
@@ -424,7 +424,7 @@ def test_video_source_runs_real_inference_into_vmc_and_a_journal(tmp_path):
 
 
 def test_record_bvh_on_stop(tmp_path):
-    from protocols.bvh import read_bvh
+    from posebridge.protocols.bvh import read_bvh
     p = subprocess.run(EXE + ["run", "--source", str(SAMPLE_RECORDING), "--duration", "2", "--no-vmc", "--no-ws",
                               "--record", "r.bvh"], cwd=tmp_path, env=_env(), capture_output=True, text=True, timeout=60)
     assert p.returncode == 0, p.stderr

@@ -12,11 +12,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from core import quat
-from core.skeleton import default_skeleton, forward_kinematics
-from core.solver import Solver, SolverConfig
-from core.synth import pose_landmarks, random_motion, with_visibility
-from protocols.vrm import load_avatar
+from posebridge.core import quat
+from posebridge.core.skeleton import default_skeleton, forward_kinematics
+from posebridge.core.solver import Solver, SolverConfig
+from posebridge.core.synth import pose_landmarks, random_motion, with_visibility
+from posebridge.protocols.vrm import load_avatar
 from solver_eval import rest_directions
 
 FIXTURES = Path(__file__).with_name("fixtures")

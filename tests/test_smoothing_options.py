@@ -16,26 +16,25 @@ import signal
 import subprocess
 import threading
 from collections import deque
-from pathlib import Path
 
 import pytest
 from websockets.asyncio.client import connect
 
-import bridge.inference
-import bridge.inference.graph
-import bridge.inference.sources
-from bridge import cli
-from bridge import config as cfgmod
-from bridge import convert, run
-from bridge import sources as src
-from bridge.errors import UserError
-from bridge.pipeline import Pipeline, PipelineConfig
-from bridge.recorders import make_recorders
-from bridge.sources import SAMPLE_RECORDING, LandmarkReplay
-from bridge.telemetry import Telemetry
-from core.solver import Solver, SolverConfig
-from protocols.landmarks_file import read_landmark_file
-from protocols.pose_file import read_pose_file
+import posebridge.inference
+import posebridge.inference.graph
+import posebridge.inference.sources
+from posebridge import cli
+from posebridge import config as cfgmod
+from posebridge import convert, run
+from posebridge import sources as src
+from posebridge.errors import UserError
+from posebridge.pipeline import Pipeline, PipelineConfig
+from posebridge.recorders import make_recorders
+from posebridge.sources import SAMPLE_RECORDING, LandmarkReplay
+from posebridge.telemetry import Telemetry
+from posebridge.core.solver import Solver, SolverConfig
+from posebridge.protocols.landmarks_file import read_landmark_file
+from posebridge.protocols.pose_file import read_pose_file
 from test_pipeline import SKEL, Collect, _clip
 from test_run import EXE, _env, _get, _read_banner
 
@@ -211,9 +210,9 @@ def test_convert_filters_landmarks_in_the_estimator_only_for_landmark_files(tmp_
     frames = tmp_path / "frames"        # a folder of images, as far as convert can tell
     frames.mkdir()
     FakeEstimator.made = []
-    monkeypatch.setattr(bridge.inference, "PoseEstimator", FakeEstimator, raising=False)
-    monkeypatch.setattr(bridge.inference.graph, "PoseEstimator", FakeEstimator)
-    monkeypatch.setattr(bridge.inference.sources, "open_frame_source",
+    monkeypatch.setattr(posebridge.inference, "PoseEstimator", FakeEstimator, raising=False)
+    monkeypatch.setattr(posebridge.inference.graph, "PoseEstimator", FakeEstimator)
+    monkeypatch.setattr(posebridge.inference.sources, "open_frame_source",
                         lambda spec, fps=None: ((i / 30, None) for i in range(20)))
     assert cli.main(["convert", str(frames), "-o", str(tmp_path / output), *args]) == 0
     assert [kw["smooth"] for kw in FakeEstimator.made] == [smooth]

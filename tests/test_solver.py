@@ -6,13 +6,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from core import landmarks as L
-from core import quat
-from core.landmarks import LandmarkFrame
-from core.skeleton import DEFAULT_JOINTS, build_skeleton, default_skeleton, forward_kinematics
-from core.solver import Solver, SolverConfig, solve_batch
-from core.synth import pose_landmarks, random_motion, random_poses, with_visibility
-from protocols.vrm import load_avatar
+from posebridge.core import landmarks as L
+from posebridge.core import quat
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.core.skeleton import DEFAULT_JOINTS, build_skeleton, default_skeleton, forward_kinematics
+from posebridge.core.solver import Solver, SolverConfig, solve_batch
+from posebridge.core.synth import pose_landmarks, random_motion, random_poses, with_visibility
+from posebridge.protocols.vrm import load_avatar
 from solver_eval import LIMBS, errors, rest_directions
 
 FIXTURES = Path(__file__).with_name("fixtures")
@@ -216,8 +216,8 @@ def test_the_step_gives_the_same_numbers_uncompiled(tmp_path):
     np.savez(tmp_path / "in.npz", t=t, rows=rows)
     script = (
         "import sys, numpy as np\n"
-        "from core.skeleton import default_skeleton\n"
-        "from core.solver import Solver, SolverConfig\n"
+        "from posebridge.core.skeleton import default_skeleton\n"
+        "from posebridge.core.solver import Solver, SolverConfig\n"
         "d = np.load(sys.argv[1])\n"
         "out = {}\n"
         "for lag in (0, 1):\n"
@@ -315,7 +315,7 @@ def test_grounding_puts_the_lowest_foot_on_the_floor():
     _, row = one_pose(skel, squat)
     pose = Solver(skel, NOISE_FREE).solve(LandmarkFrame(0.0, row))
     rot, pos = forward_kinematics(skel, pose.rotations, pose.hips_position)
-    from core.skeleton import landmarks_from_world
+    from posebridge.core.skeleton import landmarks_from_world
     feet = landmarks_from_world(skel, rot, pos)[[L.LEFT_HEEL, L.RIGHT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_FOOT_INDEX], 1]
     assert feet.min() == pytest.approx(skel.markers[L.LEFT_HEEL, 1], abs=1e-6)
     assert pose.hips_position[1] < skel.hips_height - 0.25   # squatting lowers the hips

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 import solver_eval as E
-from core import landmarks as L
-from core.frames import vrm0_to_vrm1_position
-from core.skeleton import DEFAULT_JOINTS
-from core.solver import SolverConfig
-from protocols.vrm import load_avatar
+from posebridge.core import landmarks as L
+from posebridge.core.frames import vrm0_to_vrm1_position
+from posebridge.core.skeleton import DEFAULT_JOINTS
+from posebridge.core.solver import SolverConfig
+from posebridge.protocols.vrm import load_avatar
 
 AVATARS = ("default",) + E.AVATAR_FILES
 MOTIONS = ("synth/1s", "synth/0.4s") + E.MOCAP_CLIPS

@@ -6,12 +6,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from core import landmarks as L
-from core import quat
-from core.landmarks import LandmarkFrame
-from core.skeleton import default_skeleton, forward_kinematics
-from core.solver import SolverConfig, solve_batch
-from protocols.vrm import load_avatar
+from posebridge.core import landmarks as L
+from posebridge.core import quat
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.core.skeleton import default_skeleton, forward_kinematics
+from posebridge.core.solver import SolverConfig, solve_batch
+from posebridge.protocols.vrm import load_avatar
 from solver_eval import FIXTURES, mocap_landmarks
 
 SEGMENTS = {  # bone: (from landmark, to landmark(s))

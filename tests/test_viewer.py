@@ -21,13 +21,13 @@ import cv2
 import numpy as np
 import pytest
 
-from bridge.avatars import DEFAULT_AVATAR
-from bridge.ws_server import WsServer
-from core import quat
-from core.pose import Pose
-from protocols.pose_file import PoseHeader
-from protocols.vrm import load_avatar
-from protocols.ws_messages import hello_message
+from posebridge.avatars import DEFAULT_AVATAR
+from posebridge.ws_server import WsServer
+from posebridge.core import quat
+from posebridge.core.pose import Pose
+from posebridge.protocols.pose_file import PoseHeader
+from posebridge.protocols.vrm import load_avatar
+from posebridge.protocols.ws_messages import hello_message
 
 FIXTURES = Path(__file__).with_name("fixtures") / "avatars"
 VRM1 = FIXTURES / "addon_debug_robot_vrm1.vrm"  # VRM 1.0, rigid parts

@@ -18,14 +18,14 @@ import numpy as np
 import pytest
 from pythonosc.osc_bundle import OscBundle
 
-from bridge.vmc_sender import VmcSender, parse_target
-from core import quat
-from core.bones import NAMES
-from core.pose import Pose
-from core.skeleton import default_skeleton
-from core.solver import solve_batch
-from protocols.landmarks_file import read_landmark_file
-from protocols.vmc import MAX_DATAGRAM, PROFILES, VmcEncoder
+from posebridge.vmc_sender import VmcSender, parse_target
+from posebridge.core import quat
+from posebridge.core.bones import NAMES
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import default_skeleton
+from posebridge.core.solver import solve_batch
+from posebridge.protocols.landmarks_file import read_landmark_file
+from posebridge.protocols.vmc import MAX_DATAGRAM, PROFILES, VmcEncoder
 
 FIXTURES = Path(__file__).with_name("fixtures")
 LANDMARKS = FIXTURES / "golden" / "mediapipe-oracle" / "pose_squats.video.landmarks.jsonl"

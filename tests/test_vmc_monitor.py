@@ -23,12 +23,12 @@ import pytest
 from pythonosc.osc_bundle_builder import IMMEDIATELY, OscBundleBuilder
 from pythonosc.osc_message_builder import OscMessageBuilder
 
-from bridge import vmc_monitor
-from bridge.vmc_monitor import RateWindow, VmcListener, VmcTally, monitor_main, status_line
-from bridge.vmc_sender import VmcSender
-from core.pose import Pose
-from core.skeleton import default_skeleton
-from protocols.vmc import VmcEncoder, read_datagram
+from posebridge import vmc_monitor
+from posebridge.vmc_monitor import RateWindow, VmcListener, VmcTally, monitor_main, status_line
+from posebridge.vmc_sender import VmcSender
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import default_skeleton
+from posebridge.protocols.vmc import VmcEncoder, read_datagram
 
 ROOT = Path(__file__).resolve().parents[1]
 #: UnityEngine.HumanBodyBones names a full-body sender uses (docs.unity3d.com).
@@ -226,14 +226,14 @@ def test_busy_port_is_one_line():
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
-        p = subprocess.run([sys.executable, "-m", "bridge.cli", "vmc", "monitor", "--port", str(port), "--duration", "1"],
+        p = subprocess.run([sys.executable, "-m", "posebridge.cli", "vmc", "monitor", "--port", str(port), "--duration", "1"],
                            capture_output=True, text=True, cwd=ROOT, timeout=60)
     assert p.returncode == 2 and p.stderr.count("\n") == 1 and "Address already in use" in p.stderr, p.stderr
 
 
 def test_cli_duration_exits_0_with_a_summary():
     port = _free_udp_port()
-    p = subprocess.run([sys.executable, "-m", "bridge.cli", "vmc", "monitor", "--port", str(port), "--duration", "1"],
+    p = subprocess.run([sys.executable, "-m", "posebridge.cli", "vmc", "monitor", "--port", str(port), "--duration", "1"],
                        capture_output=True, text=True, cwd=ROOT, timeout=60)
     assert p.returncode == 0 and p.stderr == "", p.stderr
     assert p.stdout.splitlines() == [f"posebridge vmc monitor: 1.0 s on 127.0.0.1:{port}: no datagrams "
@@ -246,7 +246,7 @@ def test_ctrl_c_on_a_terminal_stops_with_a_summary_and_0():
 
     port = _free_udp_port()
     master, slave = pty.openpty()
-    p = subprocess.Popen([sys.executable, "-m", "bridge.cli", "vmc", "monitor", "--port", str(port)],
+    p = subprocess.Popen([sys.executable, "-m", "posebridge.cli", "vmc", "monitor", "--port", str(port)],
                          stdin=slave, stdout=slave, stderr=slave, cwd=ROOT)
     os.close(slave)
     out = b""

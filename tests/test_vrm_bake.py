@@ -11,13 +11,13 @@ import numpy as np
 import pytest
 
 from anim_helpers import VRM0_AVATAR, VRM0_MINIMAL, VRM1_AVATAR, angle_deg, assert_valid, node, validate
-from bridge.avatars import DEFAULT_AVATAR
-from bridge.bench_recording import synthetic_poses
-from core.frames import vrm0_to_vrm1_position, vrm0_to_vrm1_rotation
-from protocols import FormatError
-from protocols.glb import read_glb
-from protocols.vrm import load_avatar
-from protocols.vrm_bake import ANIMATION_NAME, write_baked_vrm
+from posebridge.avatars import DEFAULT_AVATAR
+from posebridge.bench_recording import synthetic_poses
+from posebridge.core.frames import vrm0_to_vrm1_position, vrm0_to_vrm1_rotation
+from posebridge.protocols import FormatError
+from posebridge.protocols.glb import read_glb
+from posebridge.protocols.vrm import load_avatar
+from posebridge.protocols.vrm_bake import ANIMATION_NAME, write_baked_vrm
 
 AVATARS = {"vrm1_robot": VRM1_AVATAR, "vrm0_univrm": VRM0_AVATAR, "vrm0_minimal": VRM0_MINIMAL,
            "mannequin": DEFAULT_AVATAR}
@@ -117,9 +117,9 @@ def _twisted_copy(src, dst, seed: int = 5, root_scale: float = 1.0) -> None:
     """A copy of a mesh-less VRM whose nodes all get random rest rotations, with translations
     recomputed so every node keeps its rest world position (the same avatar, another rig);
     ``root_scale`` ≠ 1 also hangs the scene under a new scaled, turned root node."""
-    from core import quat
-    from protocols.glb import write_atomic
-    from protocols.vrm import node_transforms
+    from posebridge.core import quat
+    from posebridge.protocols.glb import write_atomic
+    from posebridge.protocols.vrm import node_transforms
     g = read_glb(src)
     js = json.loads(json.dumps(g.json))
     world, _, parent = node_transforms(js)

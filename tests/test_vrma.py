@@ -12,17 +12,17 @@ import numpy as np
 import pytest
 
 from anim_helpers import (FIXTURES, VRM0_AVATAR, VRM1_AVATAR, angle_deg, assert_valid, node, validate)
-from bridge.avatars import DEFAULT_AVATAR
-from bridge.bench_recording import synthetic_poses
-from core import quat
-from core.bones import REQUIRED
-from core.frames import vrm0_to_vrm1_position, vrm0_to_vrm1_rotation
-from core.pose import Pose
-from core.skeleton import default_skeleton
-from protocols import FormatError
-from protocols.glb import parse_glb, read_glb
-from protocols.vrm import load_avatar
-from protocols.vrma import build_vrma, hips_tolerance_m, reduce_keys, write_vrma
+from posebridge.avatars import DEFAULT_AVATAR
+from posebridge.bench_recording import synthetic_poses
+from posebridge.core import quat
+from posebridge.core.bones import REQUIRED
+from posebridge.core.frames import vrm0_to_vrm1_position, vrm0_to_vrm1_rotation
+from posebridge.core.pose import Pose
+from posebridge.core.skeleton import default_skeleton
+from posebridge.protocols import FormatError
+from posebridge.protocols.glb import parse_glb, read_glb
+from posebridge.protocols.vrm import load_avatar
+from posebridge.protocols.vrma import build_vrma, hips_tolerance_m, reduce_keys, write_vrma
 
 SK = default_skeleton()
 

@@ -23,13 +23,13 @@ import pytest
 from websockets.asyncio.client import connect
 from websockets.exceptions import InvalidStatus
 
-from bridge.bench_outputs import Readers
-from bridge.ws_server import WsServer, WsServerError
-from core.skeleton import default_skeleton
-from core.solver import solve_batch
-from protocols.landmarks_file import read_landmark_file
-from protocols.pose_file import PoseHeader, PoseJournal, read_pose_file
-from protocols.ws_messages import hello_message
+from posebridge.bench_outputs import Readers
+from posebridge.ws_server import WsServer, WsServerError
+from posebridge.core.skeleton import default_skeleton
+from posebridge.core.solver import solve_batch
+from posebridge.protocols.landmarks_file import read_landmark_file
+from posebridge.protocols.pose_file import PoseHeader, PoseJournal, read_pose_file
+from posebridge.protocols.ws_messages import hello_message
 
 ROOT = Path(__file__).resolve().parents[1]
 FIXTURES = ROOT / "tests" / "fixtures"
@@ -93,7 +93,7 @@ def test_poses_equal_posebridge_convert_output(tmp_path):
     if not (ROOT / "bridge" / "convert.py").is_file():
         pytest.skip("posebridge convert is not implemented yet (bridge/convert.py)")
     out = tmp_path / "x.pose.jsonl"
-    r = subprocess.run([sys.executable, "-m", "bridge.cli", "convert", str(LANDMARKS), "-o", str(out)],
+    r = subprocess.run([sys.executable, "-m", "posebridge.cli", "convert", str(LANDMARKS), "-o", str(out)],
                        cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     header_line, *frame_lines = [json.loads(x) for x in out.read_text().splitlines()]
@@ -246,8 +246,8 @@ def test_http_routes_serve_only_their_own_files(caplog):
 
 
 def test_messages_round_trip(solved):
-    from protocols import FormatError
-    from protocols.ws_messages import decode, encode, encode_pose, pose_from_message
+    from posebridge.protocols import FormatError
+    from posebridge.protocols.ws_messages import decode, encode, encode_pose, pose_from_message
     kind, obj = decode(encode_pose(solved[3]))
     assert kind == "pose"
     back = pose_from_message(obj)

@@ -14,7 +14,7 @@ __all__ = ["PoseEstimator"]
 def __getattr__(name: str):
     # Lazy: importing bridge.inference.sources should not load onnxruntime.
     if name == "PoseEstimator":
-        from bridge.inference.graph import PoseEstimator
+        from posebridge.inference.graph import PoseEstimator
 
         return PoseEstimator
     raise AttributeError(name)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from bridge.inference import roi as roi_mod
+from posebridge.inference import roi as roi_mod
 
 INPUT_SIZE = 224
 NUM_KEYPOINTS = 4

@@ -17,13 +17,13 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from core.landmarks import COUNT, LandmarkFrame
-from bridge.inference import detector as det_mod
-from bridge.inference import roi as roi_mod
-from bridge.inference.landmarker import PoseLandmarker
-from bridge.inference.models import ensure_models
-from bridge.inference.runtime import make_session
-from bridge.inference.smoothing import (ImageLandmarkSmoother, VisibilitySmoother, WorldLandmarkSmoother,
+from posebridge.core.landmarks import COUNT, LandmarkFrame
+from posebridge.inference import detector as det_mod
+from posebridge.inference import roi as roi_mod
+from posebridge.inference.landmarker import PoseLandmarker
+from posebridge.inference.models import ensure_models
+from posebridge.inference.runtime import make_session
+from posebridge.inference.smoothing import (ImageLandmarkSmoother, VisibilitySmoother, WorldLandmarkSmoother,
                                         to_ns)
 
 POSE_PRESENCE_THRESHOLD = 0.5

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from bridge.inference import roi as roi_mod
-from bridge.inference.roi import Rect
+from posebridge.inference import roi as roi_mod
+from posebridge.inference.roi import Rect
 
 INPUT_SIZE = 256
 NUM_LANDMARKS = 39

@@ -14,7 +14,7 @@ from typing import Iterator
 import cv2
 import numpy as np
 
-from protocols import FormatError
+from posebridge.protocols import FormatError
 
 IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp", ".webp", ".tif", ".tiff", ".ppm", ".pgm")
 DEFAULT_IMAGE_FPS = 30.0

@@ -486,7 +486,7 @@ def convert(tflite_bytes: bytes, graph_name: str = "model") -> onnx.ModelProto:
         name = _op_name(model, op)
         fn = _OPS.get(name)
         if fn is None:
-            raise ConversionError(f"TFLite op {name} is not supported by bridge.inference.tflite2onnx")
+            raise ConversionError(f"TFLite op {name} is not supported by posebridge.inference.tflite2onnx")
         ins = [int(v) for v in op.InputsAsNumpy()] if op.InputsLength() else []
         outs = [int(v) for v in op.OutputsAsNumpy()]
         fn(ctx, op, ins, outs)
