@@ -701,23 +701,23 @@ def _step(rf, ri, st, kf, hist, meta, t, rows, tracked, flush, out):
 
 
 @njit(cache=True)
-def _run(rf, ri, st, kf, hist, meta, t, rows, tracked, out, t_out, hips_y):
+def _run(rf, ri, st, kf, hist, meta, t, rows, tracked, out, hips_y):
     """The batch path: :func:`_step` over frames ``t (N,)``, ``rows (N, 33, ≥4)``, ``tracked
-    (N,)``, then the lag's flush: the N frames out into ``out (N, B, 4)``, ``t_out``, ``tracked``
+    (N,)``, then the lag's flush: the N frames out, in order, into ``out (N, B, 4)``, ``tracked``
     (overwritten) and ``hips_y (N,)``. Returns how many came out (N unless frames were held from
     before)."""
     m = 0
     n = len(t)
     for j in range(n):
-        emitted, tj, tr, y = _step(rf, ri, st, kf, hist, meta, t[j], rows[j], tracked[j], False, out[m])
+        emitted, _, tr, y = _step(rf, ri, st, kf, hist, meta, t[j], rows[j], tracked[j], False, out[m])
         if emitted:
-            t_out[m], tracked[m], hips_y[m] = tj, tr, y
+            tracked[m], hips_y[m] = tr, y
             m += 1
     while m < n:
-        emitted, tj, tr, y = _step(rf, ri, st, kf, hist, meta, 0.0, rows[0], False, True, out[m])
+        emitted, _, tr, y = _step(rf, ri, st, kf, hist, meta, 0.0, rows[0], False, True, out[m])
         if not emitted:
             break
-        t_out[m], tracked[m], hips_y[m] = tj, tr, y
+        tracked[m], hips_y[m] = tr, y
         m += 1
     return m
 
@@ -732,15 +732,6 @@ def _snap(a) -> np.ndarray:
     one = np.abs(np.abs(a) - 1.0) < 1e-12
     a[one] = np.sign(a[one])
     return a
-
-
-def _np_frame(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``(..., 9)``: the orthonormal frames of vectors ``a``, ``b`` ``(..., 3)`` column by column
-    (as :func:`_frame`)."""
-    e1 = a / np.sqrt((a * a).sum(-1, keepdims=True) + 1e-60)
-    b = b - (b * e1).sum(-1, keepdims=True) * e1
-    e2 = b / np.sqrt((b * b).sum(-1, keepdims=True) + 1e-60)
-    return np.concatenate((e1, e2, np.cross(e1, e2)), axis=-1)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -774,7 +765,9 @@ def _build_rig(skel: Skeleton, cfg: SolverConfig) -> _Rig:
             vec[j] += w * mk[i]
     sign = np.array([-1.0 if cfg.mirror else 1.0, -1.0, -1.0])
     rf[F_SIGN:F_SIGN + 3] = sign
-    rf[F_BASIS_R:F_BASIS_R + 63] = _snap(_np_frame(vec[V_PRIM:V_PRIM + 7], vec[V_SEC:V_SEC + 7])).ravel()
+    # The same frame construction as the live bases (the compiled _frame, called from Python).
+    rest = [np.concatenate(_frame(tuple(vec[V_PRIM + j]), tuple(vec[V_SEC + j]))) for j in range(7)]
+    rf[F_BASIS_R:F_BASIS_R + 63] = _snap(rest).ravel()
     u0, f0 = _unit(vec[V_UPPER:V_UPPER + 4]), _unit(vec[V_LOWER:V_LOWER + 4])
     h = np.array([lm[5] for lm in _LIMBS])
     h = _unit(h - (h * u0).sum(-1, keepdims=True) * u0)
@@ -983,8 +976,8 @@ class Solver:
     def _solve_rows(self, t, rows, tracked, rig):
         n = len(t)
         local = np.empty((n, len(rig.names), 4))
-        hips_y, t_out = np.empty(n), np.empty(n)
-        _run(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta, t, rows, tracked, local, t_out, hips_y)
+        hips_y = np.empty(n)
+        _run(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta, t, rows, tracked, local, hips_y)
         hips = np.empty((n, 3))
         hips[:] = rig.rest_hips
         hips[:, 1] = hips_y

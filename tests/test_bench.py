@@ -1,5 +1,5 @@
 """The benchmarks' command lines: every option explains itself, and the default footage ships inside
-the repository (issue 12: a clone or an install has no ../shared beside it). Speed itself is never
+the repository (issue 12: a clone or an install has only what the repository holds). Speed itself is never
 asserted here: the benchmarks measure it."""
 from __future__ import annotations
 
