@@ -19,6 +19,7 @@ import os
 import signal
 import sys
 import threading
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator
 
@@ -98,7 +99,7 @@ def _warn(report: ReadReport, path: str) -> None:
 
 
 def open_inference(input: str, mode: str = "video", fps: float | None = None, threads: int | None = None,
-                   provider: str = "cpu", smooth: bool = True
+                   provider: str = "cpu", smooth: bool = True, estimators: "EstimatorCache | None" = None
                    ) -> tuple[LandmarkHeader, Iterator[LandmarkFrame], int | None]:
     """Pose inference over a video, image, folder of images or ``camera:N``.
 
@@ -106,8 +107,9 @@ def open_inference(input: str, mode: str = "video", fps: float | None = None, th
     the image folder rate), an iterator of LandmarkFrames (MediaPipe world/image frames, ``t`` in
     seconds of the source; ``world`` None where no person was found) that runs the estimator
     frame by frame and closes it at its end, and the number of frames if known. ``smooth``: the
-    estimator's own landmark filter. Raises UserError (one line) when the input or the models
-    cannot be opened.
+    estimator's own landmark filter. ``estimators``: where a built estimator is kept for the next
+    input (a batch worker's; reset here, not closed); None: one is built for this input and closed
+    at its end. Raises UserError (one line) when the input or the models cannot be opened.
     """
     try:
         from posebridge.inference import PoseEstimator, sources
@@ -122,7 +124,8 @@ def open_inference(input: str, mode: str = "video", fps: float | None = None, th
     if mode == "video" and kind == "image":
         mode = "image"  # one still: nothing to track
     try:
-        est = PoseEstimator(mode=mode, threads=threads, provider=provider, smooth=smooth)
+        est = (estimators.get(mode, smooth) if estimators is not None
+               else PoseEstimator(mode=mode, threads=threads, provider=provider, smooth=smooth))
     except (ModelsUnavailable, ValueError) as exc:
         raise UserError(str(exc)) from None
     header_fps = fps
@@ -143,9 +146,34 @@ def open_inference(input: str, mode: str = "video", fps: float | None = None, th
             for t, img in images:
                 yield est.process(img, t)
         finally:
-            est.close()
+            if estimators is None:
+                est.close()
 
     return header, frames(), sources.frame_count(input)
+
+
+class EstimatorCache:
+    """Pose estimators built once and reused for input after input (a batch worker's): one per
+    (mode, smooth), each reset to a first frame when handed out. ``threads``: intra-op threads of
+    each onnxruntime session (a worker of a pool of N takes 1)."""
+
+    def __init__(self, threads: int | None = None, provider: str = "cpu"):
+        self.threads, self.provider = threads, provider
+        self._built: dict[tuple[str, bool], object] = {}
+
+    def get(self, mode: str, smooth: bool):
+        from posebridge.inference import PoseEstimator
+        est = self._built.get((mode, smooth))
+        if est is None:
+            est = self._built[(mode, smooth)] = PoseEstimator(mode=mode, threads=self.threads,
+                                                              provider=self.provider, smooth=smooth)
+        est.reset()
+        return est
+
+    def close(self) -> None:
+        for est in self._built.values():
+            est.close()
+        self._built.clear()
 
 
 @contextlib.contextmanager
@@ -238,7 +266,7 @@ def _convert(args: argparse.Namespace, progress: Progress) -> int:
     out_kind = _suffix(args.output, OUTPUTS)
     if out_kind is None:
         raise UserError(f"{args.output}: unknown output type; use one of {', '.join(OUTPUTS)}")
-    cfg = solver_config(args)
+    solver_config(args)        # bad smoothing flags fail before any file is looked at
     if out_kind == ".vrm" and not args.avatar:
         # Bake into the bundled mannequin, whose skeleton is the default one.
         from posebridge.avatars import DEFAULT_AVATAR
@@ -248,69 +276,148 @@ def _convert(args: argparse.Namespace, progress: Progress) -> int:
         raise UserError(f"{inp}: no such file or folder")
     check_output(args.output, "-o", {"INPUT": inp, "--avatar": args.avatar}, overwrite=args.overwrite)
     skel, avatar = resolve(args.avatar)
+    done = convert_input(inp, [args.output], args, skel, avatar, progress)
+    progress.clear()
+    if out_kind == ".landmarks.jsonl" and done.tracked is not None:
+        print(f"posebridge: wrote {args.output} ({_frames(done.frames)}, a person in {done.tracked}; "
+              f"inference: {done.inference})", file=sys.stderr)
+    else:
+        inferred = f"; inference: {done.inference}" if done.inference else ""
+        print(f"posebridge: wrote {args.output} ({_frames(done.frames)}{inferred})", file=sys.stderr)
+    return 0
+
+
+@dataclass(frozen=True)
+class Converted:
+    """What :func:`convert_input` did: ``frames`` in its outputs, ``tracked`` of them with a
+    person where inference ran (None otherwise), ``inference`` its Progress.summary() ("" when
+    none ran)."""
+
+    frames: int
+    tracked: int | None
+    inference: str
+
+
+def _no_person(inp: str, n: int) -> UserError:
+    return UserError(f"{inp}: no person found in any of its {_frames(n)}")
+
+
+def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: Skeleton, avatar,
+                  progress: Progress, *, estimators: EstimatorCache | None = None, solver: Solver | None = None,
+                  require_person: bool = False) -> Converted:
+    """Convert one input (a file checked by the caller) into each of ``outputs``, whose suffixes
+    name their types (``OUTPUTS``), with ``args``' conversion options; what ``posebridge convert``
+    and each batch worker run, so both write the same bytes. Inference runs once for all pose-level
+    outputs; a ``.landmarks.jsonl`` beside them, with smoothing on, takes a pass of its own (its
+    frames keep the estimator's filter, the solver's input does not). ``estimators``/``solver``:
+    built once and reused (a batch worker's); None builds them here. ``require_person``: an input
+    with a person in none of its frames is a UserError, and nothing is written. Each output is
+    written whole under a temporary name first. UserError (one line) for a bad input."""
+    kinds = [_suffix(o, OUTPUTS) for o in outputs]
+    cfg = solver_config(args)
+    lm_out = next((o for o, k in zip(outputs, kinds) if k == ".landmarks.jsonl"), None)
+    pose_outs = [o for o, k in zip(outputs, kinds) if k != ".landmarks.jsonl"]
     report = ReadReport()
 
     if inp.lower().endswith(".pose.jsonl"):
-        if out_kind == ".landmarks.jsonl":
+        if lm_out:
             raise UserError("a pose file holds no landmarks: it cannot become a .landmarks.jsonl")
         progress.stage("reading")
         header, poses = read_pose_file(inp, report)
         _warn(report, inp)
         if not poses:
             raise UserError(f"{inp}: no usable frames")
+        if require_person and not any(p.tracked for p in poses):
+            raise _no_person(inp, len(poses))
         progress.stage(f"writing {_frames(len(poses))}")
-        write_poses(args.output, poses, skel, avatar, header, args.fps, args.tolerance)
-        progress.clear()
-        print(f"posebridge: wrote {args.output} ({_frames(len(poses))})", file=sys.stderr)
-        return 0
+        for out in pose_outs:
+            write_poses(out, poses, skel, avatar, header, args.fps, args.tolerance)
+        return Converted(len(poses), None, "")
 
-    inferred = ""
+    inferred, tracked = "", None
     if _suffix(inp, LANDMARK_INPUTS):
         # Read in bulk, as arrays; image rows are kept only where they are written back out.
         progress.stage("reading")
-        lheader, lm = load_landmark_arrays(inp, args.fps, report, keep_image=out_kind == ".landmarks.jsonl")
+        lheader, lm = load_landmark_arrays(inp, args.fps, report, keep_image=lm_out is not None)
         _warn(report, inp)
+        if require_person and len(lm) and not lm.tracked.any():
+            raise _no_person(inp, len(lm))
     else:
         # Landmarks written out keep the estimator's own filter unless smoothing is off; for
         # poses the solver filters them once (the estimator's filter would add its lag).
-        lheader, frames, total = open_inference(inp, args.mode, args.fps, args.threads, args.provider,
-                                                smooth=out_kind == ".landmarks.jsonl" and cfg.smoothing != "off")
-        progress.stage("inference", total=total, counting=True)
-        with contextlib.closing(frames), _ctrl_c_ends_a_camera(inp) as stopped:
-            if stopped is not None:
-                frames = _until(frames, stopped)
-            if out_kind == ".landmarks.jsonl":
-                return infer_to_landmarks(inp, args.output, lheader, frames, progress)
-            collected = []
-            for f in frames:
-                collected.append(f)
-                progress.step()
-        if not collected:
-            raise UserError(f"{inp}: no frames could be read")
-        inferred = f"; inference: {progress.summary()}"
+        lm_smooth = cfg.smoothing != "off"
+        if lm_out and (lm_smooth or not pose_outs):
+            n, tracked, inferred = _infer_pass(inp, args, progress, estimators, lm_smooth, lm_out, False,
+                                               require_person)
+            if not pose_outs:
+                return Converted(n, tracked, inferred)
+            lm_out = None                                 # written
+        n, tracked, inferred, collected, lheader = _infer_pass(inp, args, progress, estimators, False, lm_out,
+                                                               True, require_person)
+        lm_out = None
         lm = LandmarkArrays.from_frames(collected)
     if not len(lm):
         raise UserError(f"{inp}: no usable frames")
 
-    if out_kind == ".landmarks.jsonl":
+    if lm_out:
         progress.stage(f"writing {_frames(len(lm))}")
         try:
-            with atomic_path(args.output) as tmp, LandmarkJournal(tmp, lheader) as j:
+            with atomic_path(lm_out) as tmp, LandmarkJournal(tmp, lheader) as j:
                 for f in lm.frames():
                     j.write(f)
         except OSError as exc:
-            raise UserError(f"cannot write {args.output}: {exc.strerror or exc}") from None
-    else:
+            raise UserError(f"cannot write {lm_out}: {exc.strerror or exc}") from None
+    if pose_outs:
         # The whole clip as arrays: the solver's batch path, then the bulk writers.
         progress.stage(f"solving {_frames(len(lm))}")
-        local, hips, tracked = Solver(skel, cfg).solve_rows(lm.t, lm.world, lm.tracked)
+        local, hips, solved = (solver or Solver(skel, cfg)).solve_rows(lm.t, lm.world, lm.tracked)
         header = PoseHeader(mirror=args.mirror, avatar=avatar_label(args.avatar),
                             extra={"source": lheader.source} if lheader.source else {})
         progress.stage(f"writing {_frames(len(lm))}")
-        write_solved(args.output, lm.t, tracked, local, hips, skel, avatar, header, args.fps, args.tolerance)
-    progress.clear()
-    print(f"posebridge: wrote {args.output} ({_frames(len(lm))}{inferred})", file=sys.stderr)
-    return 0
+        for out in pose_outs:
+            write_solved(out, lm.t, solved, local, hips, skel, avatar, header, args.fps, args.tolerance)
+    return Converted(len(lm), tracked, inferred)
+
+
+def _infer_pass(inp: str, args: argparse.Namespace, progress: Progress, estimators: EstimatorCache | None,
+                smooth: bool, lm_out: str | None, collect: bool, require_person: bool):
+    """One inference pass over ``inp``: its frames streamed into the landmark file ``lm_out``
+    (if given) and, with ``collect``, kept. Returns (frames, with a person, Progress summary), and
+    with ``collect`` also the frames and the landmark header. UserError when no frame could be read."""
+    lheader, frames, total = open_inference(inp, args.mode, args.fps, args.threads, args.provider,
+                                            smooth=smooth, estimators=estimators)
+    progress.stage("inference", total=total, counting=True)
+    collected: list[LandmarkFrame] = []
+    n = tracked = 0
+    with contextlib.ExitStack() as stack:
+        stack.enter_context(contextlib.closing(frames))
+        stopped = stack.enter_context(_ctrl_c_ends_a_camera(inp))
+        if stopped is not None:
+            frames = _until(frames, stopped)
+        journal = None
+        if lm_out:
+            try:
+                tmp = stack.enter_context(atomic_path(lm_out))
+                journal = stack.enter_context(LandmarkJournal(tmp, lheader))
+            except OSError as exc:
+                raise UserError(f"cannot write {lm_out}: {exc.strerror or exc}") from None
+        try:
+            for f in frames:
+                if journal is not None:
+                    journal.write(f)
+                if collect:
+                    collected.append(f)
+                n += 1
+                tracked += f.world is not None
+                progress.step()
+            if not n:
+                raise UserError(f"{inp}: no frames could be read")
+            if require_person and not tracked:
+                raise _no_person(inp, n)
+        except OSError as exc:
+            raise UserError(f"cannot write {lm_out}: {exc.strerror or exc}") from None
+    result = (n, tracked, progress.summary())
+    return result + (collected, lheader) if collect else result
 
 
 @contextlib.contextmanager
@@ -333,27 +440,3 @@ def _until(frames: Iterator[LandmarkFrame], stopped: threading.Event) -> Iterato
         yield f
         if stopped.is_set():
             return
-
-
-def infer_to_landmarks(inp: str, output: str, header: LandmarkHeader, frames: Iterator[LandmarkFrame],
-                       progress: Progress, report: bool = True) -> int:
-    """Stream ``frames`` inferred from ``inp`` into the landmark file ``output``, under a temporary
-    name until complete; ``report``: print the final line. Returns 0; UserError (one line) when
-    no frame could be read or the file cannot be written."""
-    n = tracked = 0
-    try:
-        with atomic_path(output) as tmp, LandmarkJournal(tmp, header) as journal:
-            for frame in frames:
-                journal.write(frame)
-                n += 1
-                tracked += frame.world is not None
-                progress.step()
-            if not n:
-                raise UserError(f"{inp}: no frames could be read")
-    except OSError as exc:
-        raise UserError(f"cannot write {output}: {exc.strerror or exc}") from None
-    progress.clear()
-    if report:
-        print(f"posebridge: wrote {output} ({_frames(n)}, a person in {tracked}; inference: {progress.summary()})",
-              file=sys.stderr)
-    return 0
