@@ -11,36 +11,43 @@ Routes (GET only):
 - ``/status``      JSON: the ``status`` callable's object + ``"ws"`` (clients, frames, drops) and
                    ``"viewer"`` (whether an avatar is served)
 
+Which requests are answered (host names, origins, the token) is bridge/ws_policy.py's decision.
 Only files from fixed tables are served: a request path is looked up, never joined onto a folder,
-so there is no traversal and no listing. ``publish`` encodes a frame once and hands it to every
-client's outbox; a task per client sends when that client's socket is ready. A slow or stalled
-client gets only the newest frame (older ones dropped) and never slows the caller or the other
-clients (see _Client).
+so there is no traversal and no listing. Files are streamed in chunks, each written only once the
+client has taken the one before (at most ``_HIGH_WATER`` + one chunk queued per connection, never
+a whole copy); at most ``max_connections`` connections at once, a request head must arrive within
+``head_timeout`` and a client that takes nothing for ``stall_timeout`` is dropped.
+
+``publish`` encodes a frame once and hands it to every client's outbox; a task per client sends
+when that client's socket is ready. A slow or stalled client gets only the newest frame (older
+ones dropped) and never slows the caller or the other clients (ws_policy.Outbox). The WebSocket
+protocol itself is websockets' sans-I/O ``ServerProtocol``; this module owns the sockets.
 """
 from __future__ import annotations
 
 import asyncio
-import hmac
 import ipaddress
 import json
 import logging
+import math
+import os
 import socket
+import stat as st
 import threading
-from collections import deque
 from dataclasses import dataclass, field
 from http import HTTPStatus
 from pathlib import Path
 from typing import Callable
-from urllib.parse import parse_qs, urlsplit
 
-from websockets.asyncio.server import Server, ServerConnection, serve
-from websockets.datastructures import Headers
-from websockets.exceptions import ConnectionClosed
-from websockets.http11 import Request, Response
+from websockets.frames import CloseCode
+from websockets.http11 import Request
+from websockets.protocol import State
+from websockets.server import ServerProtocol
 
 from posebridge.errors import UserError
 from posebridge.core.pose import Pose
 from posebridge.protocols import ws_messages
+from posebridge.ws_policy import Decision, Outbox, Policy, RepeatLimiter
 
 log = logging.getLogger("posebridge.ws")
 
@@ -70,50 +77,56 @@ def is_loopback(host: str) -> bool:
         pass
     try:
         infos = socket.getaddrinfo(host, None)
-    except socket.gaierror:
+    except (socket.gaierror, UnicodeError):
         return False
     return bool(infos) and all(ipaddress.ip_address(i[4][0]).is_loopback for i in infos)
 
 
-#: Frames a keeping-up client may have queued: when the server thread itself was held up (a busy
-#: machine), frames are sent late rather than lost; a client that is slow never gets more than one.
-_BURST = 8
+#: Bytes a connection's write buffer may hold before a send waits for the client to take them.
+_HIGH_WATER = 64 * 1024
+#: File responses are read and written this much at a time.
+_CHUNK = 64 * 1024
+#: A request head larger than this is refused (websockets' parser also bounds lines and headers).
+_MAX_HEAD = 16 * 1024
+#: Incoming WebSocket messages larger than this close the connection (viewers send nothing).
+_MAX_MESSAGE = 64 * 1024
 
 
-@dataclass(eq=False)  # identity-hashed: clients live in a set
-class _Client:
-    """One connection's outbox.
+@dataclass(eq=False)  # identity-hashed: connections live in a set
+class _Conn:
+    """One TCP connection: its streams, its WebSocket protocol state once upgraded, its outbox."""
 
-    While a send to this client is in progress (its socket is full: the client is slow), a new
-    frame replaces everything queued — latest frame wins. While the client's task is idle it is
-    keeping up, so frames queue (at most ``_BURST``, oldest dropped) until the task runs.
-    """
-
-    queue: deque = field(default_factory=deque)
+    reader: asyncio.StreamReader
+    writer: asyncio.StreamWriter
+    protocol: ServerProtocol | None = None
+    box: Outbox | None = None
     ready: asyncio.Event = field(default_factory=asyncio.Event)
-    sending: bool = False
-    sent: int = 0
-    dropped: int = 0
-    pump: asyncio.Task | None = None
-    ws: ServerConnection | None = None
 
-    def offer(self, text: str) -> None:
-        if self.sending:
-            self.dropped += len(self.queue)
-            self.queue.clear()
-        elif len(self.queue) >= _BURST:
-            self.queue.popleft()
-            self.dropped += 1
-        self.queue.append(text)
-        self.ready.set()
+    def peer(self) -> str:
+        try:
+            host, port = self.writer.get_extra_info("peername")[:2]
+            return f"{host}:{port}"
+        except Exception:  # already gone
+            return "?"
 
+    @property
+    def closing(self) -> bool:
+        return self.writer.transport.is_closing()
 
-def _peer(ws: ServerConnection) -> str:
-    try:
-        host, port = ws.remote_address[:2]
-        return f"{host}:{port}"
-    except Exception:  # already gone
-        return "?"
+    def flush(self) -> None:
+        """Write what the protocol has to send (frames, pongs, a close); an empty chunk is its
+        end-of-stream. Nothing is written to a transport that is gone (asyncio would log each)."""
+        assert self.protocol is not None
+        for data in self.protocol.data_to_send():
+            if self.closing:
+                return
+            if data:
+                self.writer.write(data)
+            else:
+                self.writer.transport.close()
+
+    def abort(self) -> None:
+        self.writer.transport.abort()
 
 
 class WsServer:
@@ -124,8 +137,10 @@ class WsServer:
         dict: ``"type": "hello"`` is added when missing), sent first on every connection.
     status: a callable returning a JSON-ready dict for ``/status`` (None → only the server's own).
     allow_remote / token: a bind address that is not loopback needs ``allow_remote=True`` and a
-        token; clients then pass ``?token=…`` on ``/``, ``/ws``, ``/avatar.vrm`` and ``/status``.
+        token; every route then needs ``?token=…`` (or the cookie the page sets when opened with it).
         A token also protects a loopback bind. Otherwise ``WsServerError`` at construction.
+    allow_origins: web page origins (``https://host:port``) besides the viewer's own that may open
+        the stream (a user's own page); every other ``Origin`` is refused.
 
     ``start()`` returns once listening (port 0 picks a free port; ``.port`` and ``.url`` then tell
     it), raising WsServerError when the port cannot be bound. ``publish(pose)`` is thread-safe and
@@ -135,10 +150,14 @@ class WsServer:
 
     #: Seconds a client may take no data at all (its socket full) before it is disconnected.
     stall_timeout: float = 20.0
+    #: Seconds a connection has to send its request head.
+    head_timeout: float = 10.0
+    #: Connections at once (WebSocket and HTTP); more are closed at once, unanswered.
+    max_connections: int = 256
 
     def __init__(self, host: str, port: int, avatar_path: str | Path | None, hello: dict,
                  status: Callable[[], dict] | None = None, allow_remote: bool = False,
-                 token: str | None = None):
+                 token: str | None = None, allow_origins: tuple[str, ...] | list[str] = ()):
         if not is_loopback(host):
             if not allow_remote:
                 raise WsServerError(f"refusing to serve on {host}:{port}, which other machines can reach: "
@@ -148,16 +167,23 @@ class WsServer:
                                     "remote clients must pass ?token=…")
         self.host, self.port = host, int(port)
         self.token = token or None
+        self.allow_origins = tuple(allow_origins)
         self.avatar_path = Path(avatar_path) if avatar_path is not None else None
         self._hello_obj = {"type": "hello", **{k: v for k, v in hello.items() if k != "type"}}
         self._status = status
         self._files = self._file_table()
-        self._avatar_bytes: bytes | None = None
-        self._clients: set[_Client] = set()
+        try:
+            self._policy = Policy(host, self.port, self.token, self.allow_origins, frozenset(self._files))
+        except ValueError as exc:
+            raise WsServerError(str(exc)) from None
+        self._conns: set[_Conn] = set()
+        self._clients: set[_Conn] = set()
         self._latest: str | None = None
         self.published = 0
+        self.refused = 0
+        self._repeat = RepeatLimiter()
         self._loop: asyncio.AbstractEventLoop | None = None
-        self._server: Server | None = None
+        self._server: asyncio.Server | None = None
         self._thread: threading.Thread | None = None
         self._stopped: asyncio.Event | None = None
 
@@ -192,6 +218,11 @@ class WsServer:
     def ws_url(self) -> str:
         """The stream, ``ws://HOST:PORT/ws`` (+ ``?token=…``)."""
         return f"ws://{self._url_host}:{self.port}/ws" + (f"?token={self.token}" if self.token else "")
+
+    @property
+    def status_url(self) -> str:
+        """``http://HOST:PORT/status`` (+ ``?token=…``)."""
+        return f"http://{self._url_host}:{self.port}/status" + (f"?token={self.token}" if self.token else "")
 
     @property
     def _url_host(self) -> str:
@@ -229,24 +260,36 @@ class WsServer:
     async def _serve(self, ready: threading.Event, failure: list[BaseException]) -> None:
         self._stopped = asyncio.Event()
         try:
-            # No permessage-deflate: each client would compress each frame again (CPU per client).
-            # close_timeout 1 s: a stalled client must not hold up stop() for the default 10 s.
-            self._server = await serve(self._handler, self.host, self.port, process_request=self._route,
-                                       compression=None, max_size=64 * 1024, server_header="posebridge",
-                                       close_timeout=1.0)
-        except OSError as exc:
+            self._server = await asyncio.start_server(self._connection, self.host, self.port,
+                                                      limit=_MAX_HEAD, backlog=128)
+        except (OSError, UnicodeError) as exc:
             failure.append(exc)
             ready.set()
             return
         self.port = self._server.sockets[0].getsockname()[1]
+        self._policy.port = self.port
         ready.set()
         await self._stopped.wait()
-        # A client whose socket is full would never take the close frame (websockets waits for
-        # the buffer to drain, without a timeout): drop those connections outright.
-        for c in _snapshot(self._clients):
-            if c.sending and c.ws is not None:
-                c.ws.transport.abort()
-        self._server.close(close_connections=True)
+        self._server.close()
+        tasks = []
+        for c in list(self._conns):
+            if c.protocol is not None and c.protocol.state is State.OPEN and c.box is not None \
+                    and not c.box.sending and not c.closing:
+                c.protocol.send_close(CloseCode.GOING_AWAY)   # a polite close to a client that reads
+                c.flush()
+                c.writer.transport.close()
+            else:
+                # A client whose socket is full would never take the close frame: drop it outright.
+                c.abort()
+        for t in [t for t in asyncio.all_tasks() if t is not asyncio.current_task()]:
+            tasks.append(t)
+        if tasks:
+            await asyncio.wait(tasks, timeout=1.0)
+            for t in tasks:
+                t.cancel()
+            for c in list(self._conns):
+                c.abort()
+            await asyncio.wait(tasks, timeout=0.5)
         await self._server.wait_closed()
 
     def stop(self) -> None:
@@ -286,95 +329,211 @@ class WsServer:
         hello = self._hello_obj
         if self._status is not None:
             try:
-                hello = {**hello, "status": self._status()}
+                hello = {**hello, "status": _finite(self._status())}
             except Exception as exc:  # a broken status source must not refuse connections
                 hello = {**hello, "status": {"error": str(exc)}}
         return ws_messages.encode(hello)
 
     def _fan_out(self, text: str) -> None:
         for c in self._clients:
-            c.offer(text)
+            if c.box is not None:
+                c.box.offer(text)
+                c.ready.set()
 
-    async def _handler(self, ws: ServerConnection) -> None:
-        client = _Client(ws=ws)
+    def _note(self, level: int, msg: str, *args) -> None:
+        """Log, at most once per period for each distinct line (the next says how many were held)."""
+        line = msg % args if args else msg
+        key = line if level >= logging.WARNING else msg   # routine lines: one per kind, not per peer
+        suffix = self._repeat(key)
+        if suffix is not None:
+            log.log(level, "%s%s", line, suffix)
+
+    # -- connections ------------------------------------------------------------------------
+    async def _connection(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
+        conn = _Conn(reader, writer)
+        writer.transport.set_write_buffer_limits(high=_HIGH_WATER)
+        if len(self._conns) >= self.max_connections or (self._stopped is not None and self._stopped.is_set()):
+            self.refused += 1
+            self._note(logging.WARNING, "viewer: more than %d connections at once; refusing new ones",
+                       self.max_connections)
+            conn.abort()
+            return
+        self._conns.add(conn)
         try:
-            await ws.send(self._hello_text())
-            if self._latest is not None:  # a late joiner starts from the current frame
-                client.offer(self._latest)
-            self._clients.add(client)
-            client.pump = asyncio.create_task(self._pump(ws, client))
-            try:
-                async for _ in ws:  # messages from viewers are not used; this waits for the close
-                    pass
-            finally:
-                client.pump.cancel()
-        except ConnectionClosed:
-            pass
+            await self._converse(conn)
+        except (ConnectionError, TimeoutError, asyncio.IncompleteReadError, asyncio.LimitOverrunError):
+            conn.abort()
+        except asyncio.CancelledError:
+            conn.abort()
+        except Exception as exc:   # one connection's failure must not end the server; one line, no trace
+            self._note(logging.WARNING, "viewer: dropped a connection after an error: %s: %s",
+                       type(exc).__name__, exc)
+            conn.abort()
         finally:
-            self._clients.discard(client)
+            self._conns.discard(conn)
+            self._clients.discard(conn)
+            if not conn.closing:
+                writer.transport.close()
 
-    async def _pump(self, ws: ServerConnection, client: _Client) -> None:
-        try:
-            while True:
-                await client.ready.wait()
-                client.ready.clear()
-                while client.queue:
-                    text = client.queue.popleft()
-                    client.sending = True
-                    # Waits while this client's socket is full; the other clients go on.
-                    async with asyncio.timeout(self.stall_timeout):
-                        await ws.send(text)
-                    client.sending = False
-                    client.sent += 1
-        except ConnectionClosed:
-            pass
-        except TimeoutError:
-            # Its buffers have been full that long: a viewer that froze or a client that never
-            # reads. (websockets' keep-alive pings would wait behind the same full buffer.)
-            log.info("WebSocket client %s took nothing for %g s; disconnecting it",
-                     _peer(ws), self.stall_timeout)
-            ws.transport.abort()
+    async def _converse(self, conn: _Conn) -> None:
+        protocol = ServerProtocol(max_size=_MAX_MESSAGE)
+        conn.protocol = protocol
+        request: Request | None = None
+        got = 0
+        async with asyncio.timeout(self.head_timeout):
+            while request is None:
+                data = await conn.reader.read(4096)
+                if not data:
+                    return
+                got += len(data)
+                protocol.receive_data(data)
+                for event in protocol.events_received():
+                    if isinstance(event, Request):
+                        request = event
+                        break
+                else:
+                    if protocol.handshake_exc is not None:
+                        # websockets' parser answered a malformed head itself (a 400 or 414)
+                        conn.flush()
+                        return
+                    if got > _MAX_HEAD:
+                        await self._send_simple(conn, HTTPStatus.REQUEST_HEADER_FIELDS_TOO_LARGE,
+                                                "posebridge: request head too large\n")
+                        return
+        headers = {}
+        for k, v in request.headers.raw_items():
+            headers.setdefault(k.lower(), v)
+        decision = self._policy.decide("GET", request.path, headers)
+        if decision.route == "ws":
+            await self._websocket(conn, request)
+        elif decision.route == "refuse":
+            await self._send_simple(conn, decision.status, decision.text)
+        elif decision.route == "status":
+            body = json.dumps(_finite(self.status())).encode()
+            await self._send_head(conn, HTTPStatus.OK, _TYPES[".json"], len(body))
+            conn.writer.write(body)
+            await self._drain(conn)
+        elif decision.route == "avatar":
+            if self.avatar_path is None:
+                await self._send_simple(conn, HTTPStatus.NOT_FOUND,
+                                        "posebridge: no avatar is configured (--avatar FILE.vrm)\n")
+            else:
+                await self._send_file(conn, self.avatar_path, _TYPES[".vrm"], None, avatar=True)
+        else:
+            file = self._files[decision.path]
+            await self._send_file(conn, file, _TYPES[file.suffix], decision.set_cookie)
 
     # -- HTTP -------------------------------------------------------------------------------
-    def _authorized(self, query: str) -> bool:
-        if self.token is None:
-            return True
-        given = parse_qs(query).get("token", [""])[0]
-        return hmac.compare_digest(given.encode(), self.token.encode())
+    async def _drain(self, conn: _Conn) -> None:
+        """Wait until the client has taken the buffer down to the low-water mark (TimeoutError if it
+        takes nothing for ``stall_timeout``)."""
+        async with asyncio.timeout(self.stall_timeout):
+            await conn.writer.drain()
 
-    async def _route(self, ws: ServerConnection, request: Request) -> Response | None:
-        parts = urlsplit(request.path)
-        path = parts.path
-        protected = path in ("/", "/index.html", "/ws", "/avatar.vrm", "/status")
-        if protected and not self._authorized(parts.query):
-            return ws.respond(HTTPStatus.FORBIDDEN, "posebridge: a valid ?token=… is required\n")
-        if path == "/ws":
-            return None  # the WebSocket handshake
-        if path == "/status":
-            return _response(HTTPStatus.OK, json.dumps(self.status()).encode(), _TYPES[".json"])
-        if path == "/avatar.vrm":
-            if self.avatar_path is None:
-                return ws.respond(HTTPStatus.NOT_FOUND, "posebridge: no avatar is configured (--avatar FILE.vrm)\n")
-            body = await self._avatar()
-            if body is None:
-                return ws.respond(HTTPStatus.NOT_FOUND, f"posebridge: cannot read {self.avatar_path.name}\n")
-            return _response(HTTPStatus.OK, body, _TYPES[".vrm"])
-        file = self._files.get(path)
-        if file is None:
-            return ws.respond(HTTPStatus.NOT_FOUND, "posebridge: not found\n")
+    async def _send_head(self, conn: _Conn, status: HTTPStatus, content_type: str, length: int,
+                         cookie: str | None = None) -> None:
+        lines = [f"HTTP/1.1 {status.value} {status.phrase}", "Server: posebridge",
+                 f"Content-Type: {content_type}", f"Content-Length: {length}", "Cache-Control: no-cache",
+                 "X-Content-Type-Options: nosniff", "Connection: close"]
+        if cookie:
+            lines.append(f"Set-Cookie: {cookie}")
+        if not conn.closing:
+            conn.writer.write(("\r\n".join(lines) + "\r\n\r\n").encode("latin-1"))
+
+    async def _send_simple(self, conn: _Conn, status: HTTPStatus, text: str) -> None:
+        body = text.encode()
+        await self._send_head(conn, status, "text/plain; charset=utf-8", len(body))
+        if not conn.closing:
+            conn.writer.write(body)
+            await self._drain(conn)
+
+    async def _send_file(self, conn: _Conn, path: Path, content_type: str, cookie: str | None,
+                         avatar: bool = False) -> None:
+        """Stream ``path``: one chunk at a time, the next read only once the client took the last."""
         try:
-            body = await asyncio.to_thread(file.read_bytes)
-        except OSError:
-            return ws.respond(HTTPStatus.NOT_FOUND, "posebridge: not found\n")
-        return _response(HTTPStatus.OK, body, _TYPES[file.suffix])
+            fh = await asyncio.to_thread(open, path, "rb")
+        except OSError as exc:
+            if avatar:
+                self._note(logging.WARNING, "viewer: cannot read the avatar %s: %s", path.name,
+                           exc.strerror or exc)
+                await self._send_simple(conn, HTTPStatus.NOT_FOUND, f"posebridge: cannot read {path.name}\n")
+            else:
+                await self._send_simple(conn, HTTPStatus.NOT_FOUND, "posebridge: not found\n")
+            return
+        try:
+            info = os.fstat(fh.fileno())
+            if not st.S_ISREG(info.st_mode):
+                await self._send_simple(conn, HTTPStatus.NOT_FOUND, f"posebridge: cannot read {path.name}\n")
+                return
+            left = info.st_size
+            await self._send_head(conn, HTTPStatus.OK, content_type, left, cookie)
+            while left > 0 and not conn.closing:
+                chunk = await asyncio.to_thread(fh.read, min(_CHUNK, left))
+                if not chunk:     # the file shrank while being sent: the client sees a short body
+                    conn.abort()
+                    return
+                left -= len(chunk)
+                conn.writer.write(chunk)
+                await self._drain(conn)
+        finally:
+            fh.close()
 
-    async def _avatar(self) -> bytes | None:
-        if self._avatar_bytes is None and self.avatar_path is not None:
-            try:
-                self._avatar_bytes = await asyncio.to_thread(self.avatar_path.read_bytes)
-            except OSError as exc:
-                log.warning("viewer: cannot read the avatar %s: %s", self.avatar_path, exc.strerror)
-        return self._avatar_bytes
+    # -- WebSocket --------------------------------------------------------------------------
+    async def _websocket(self, conn: _Conn, request: Request) -> None:
+        protocol = conn.protocol
+        assert protocol is not None
+        response = protocol.accept(request)
+        protocol.send_response(response)
+        conn.flush()
+        if response.status_code != 101:   # not a WebSocket handshake (websockets says why, a 4xx)
+            await self._drain(conn)
+            return
+        protocol.send_text(self._hello_text().encode())
+        conn.flush()
+        conn.box = Outbox()
+        if self._latest is not None:  # a late joiner starts from the current frame
+            conn.box.offer(self._latest)
+            conn.ready.set()
+        self._clients.add(conn)
+        pump = asyncio.create_task(self._pump(conn))
+        try:
+            while protocol.state is not State.CLOSED and not conn.closing:
+                data = await conn.reader.read(65536)
+                if not data:
+                    protocol.receive_eof()
+                    conn.flush()
+                    break
+                protocol.receive_data(data)
+                protocol.events_received()   # messages from viewers are not used; pings are answered
+                conn.flush()
+        finally:
+            self._clients.discard(conn)
+            pump.cancel()
+            conn.ready.set()
+
+    async def _pump(self, conn: _Conn) -> None:
+        box, protocol = conn.box, conn.protocol
+        assert box is not None and protocol is not None
+        try:
+            while protocol.state is State.OPEN and not conn.closing:
+                await conn.ready.wait()
+                conn.ready.clear()
+                while box.queue and protocol.state is State.OPEN and not conn.closing:
+                    text = box.queue.popleft()
+                    box.sending = True
+                    protocol.send_text(text.encode())
+                    conn.flush()
+                    # Waits while this client's socket is full; the other clients go on.
+                    await self._drain(conn)
+                    box.sending = False
+                    box.sent += 1
+        except ConnectionError:
+            conn.abort()
+        except TimeoutError:
+            # Its buffers have been full that long: a viewer that froze or a client that never reads.
+            self._note(logging.INFO, "WebSocket client %s took nothing for %g s; disconnecting it",
+                       conn.peer(), self.stall_timeout)
+            conn.abort()
 
     def status(self) -> dict:
         """The ``/status`` object: the callable's dict + ``ws`` and ``viewer`` sections."""
@@ -383,31 +542,33 @@ class WsServer:
             try:
                 out.update(self._status())
             except Exception as exc:  # a broken status source must not break the page
-                log.warning("status callable failed: %s", exc)
+                self._note(logging.WARNING, "status callable failed: %s", exc)
                 out["status_error"] = str(exc)
-        clients = _snapshot(self._clients)
+        clients = [c.box for c in _snapshot(self._clients) if c.box is not None]
         out["ws"] = {"clients": len(clients), "published": self.published,
                      "sent": sum(c.sent for c in clients), "dropped": sum(c.dropped for c in clients),
-                     "per_client": [{"sent": c.sent, "dropped": c.dropped} for c in clients]}
+                     "per_client": [{"sent": c.sent, "dropped": c.dropped} for c in clients],
+                     "connections": len(_snapshot(self._conns)), "refused": self.refused}
         out["viewer"] = {"avatar": self.avatar_path is not None and self.avatar_path.is_file()}
         return out
 
 
-def _snapshot(clients: set[_Client]) -> list[_Client]:
+def _snapshot(items: set) -> list:
     # status() may run on another thread while the loop adds or removes a client.
     for _ in range(10):
         try:
-            return list(clients)
+            return list(items)
         except RuntimeError:
             continue
     return []
 
 
-def _response(status: HTTPStatus, body: bytes, content_type: str) -> Response:
-    headers = Headers()
-    headers["Content-Type"] = content_type
-    headers["Content-Length"] = str(len(body))
-    headers["Cache-Control"] = "no-cache"
-    headers["X-Content-Type-Options"] = "nosniff"
-    headers["Connection"] = "close"
-    return Response(status.value, status.phrase, headers, body)
+def _finite(obj):
+    """``obj`` with every non-finite float as None: JSON has no NaN (browsers cannot parse one)."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    return obj
