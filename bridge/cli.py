@@ -39,6 +39,14 @@ def _convert(argv: list[str]) -> int:
     return convert.convert_main(parser.parse_args(argv))
 
 
+def _batch(argv: list[str]) -> int:
+    from posebridge import batch
+    parser = _Parser(prog="posebridge batch",
+                     description="Convert folders of videos and landmark files on a process pool or a Ray cluster.")
+    batch.add_batch_arguments(parser)
+    return batch.batch_main(parser.parse_args(argv))
+
+
 #: ``posebridge bench NAME``: one line each, and the module whose ``main(argv)`` runs it.
 _BENCHES = {
     "solver": ("the solver's per-frame step, batch loop and start-up", "posebridge.bench_solver:main"),
@@ -46,6 +54,7 @@ _BENCHES = {
     "outputs": ("what sending one frame over VMC and WebSocket costs", "posebridge.bench_outputs:main"),
     "vrma": ("a long landmark file -> .vrma, end to end", "posebridge.bench_recording:main"),
     "pipeline": ("capture -> send latency and CPU use of the live pipeline", "posebridge.bench_pipeline:main"),
+    "batch": ("posebridge batch throughput: 1 vs 2 workers vs Ray on short clips", "posebridge.bench_batch:main"),
 }
 
 
@@ -91,6 +100,7 @@ def _call(main: str | Callable[[list[str]], int], argv: list[str]) -> int:
 COMMANDS = {
     "run": ("stream a camera, video or landmark file to VMC and WebSocket (and record)", _run),
     "convert": ("video/landmarks -> .landmarks.jsonl, .pose.jsonl, .vrma, .vrm, .bvh", _convert),
+    "batch": ("convert whole folders on a process pool or a Ray cluster, resumably (OUTDIR/batch.jsonl)", _batch),
     "bench": ("measure speed: " + ", ".join(_BENCHES), lambda argv: _group("bench", _BENCHES, argv)),
     # models parses its own arguments (install and its options) in bridge/inference/models.py.
     "models": ("install: fetch the BlazePose models and convert them to ONNX (once)",

@@ -291,11 +291,17 @@ def _convert(args: argparse.Namespace, progress: Progress) -> int:
 class Converted:
     """What :func:`convert_input` did: ``frames`` in its outputs, ``tracked`` of them with a
     person where inference ran (None otherwise), ``inference`` its Progress.summary() ("" when
-    none ran)."""
+    none ran), ``seconds`` the clip's length (frames × their mean interval, s of the source)."""
 
     frames: int
     tracked: int | None
     inference: str
+    seconds: float = 0.0
+
+
+def _span(first: float, last: float, n: int) -> float:
+    """A clip's length: n frames × their mean interval (0 for one frame), seconds."""
+    return (last - first) * n / (n - 1) if n > 1 else 0.0
 
 
 def _no_person(inp: str, n: int) -> UserError:
@@ -332,7 +338,7 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
         progress.stage(f"writing {_frames(len(poses))}")
         for out in pose_outs:
             write_poses(out, poses, skel, avatar, header, args.fps, args.tolerance)
-        return Converted(len(poses), None, "")
+        return Converted(len(poses), None, "", _span(poses[0].t, poses[-1].t, len(poses)))
 
     inferred, tracked = "", None
     if _suffix(inp, LANDMARK_INPUTS):
@@ -347,12 +353,12 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
         # poses the solver filters them once (the estimator's filter would add its lag).
         lm_smooth = cfg.smoothing != "off"
         if lm_out and (lm_smooth or not pose_outs):
-            n, tracked, inferred = _infer_pass(inp, args, progress, estimators, lm_smooth, lm_out, False,
-                                               require_person)
+            n, tracked, inferred, span = _infer_pass(inp, args, progress, estimators, lm_smooth, lm_out, False,
+                                                     require_person)
             if not pose_outs:
-                return Converted(n, tracked, inferred)
+                return Converted(n, tracked, inferred, span)
             lm_out = None                                 # written
-        n, tracked, inferred, collected, lheader = _infer_pass(inp, args, progress, estimators, False, lm_out,
+        n, tracked, inferred, _, collected, lheader = _infer_pass(inp, args, progress, estimators, False, lm_out,
                                                                True, require_person)
         lm_out = None
         lm = LandmarkArrays.from_frames(collected)
@@ -376,19 +382,21 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
         progress.stage(f"writing {_frames(len(lm))}")
         for out in pose_outs:
             write_solved(out, lm.t, solved, local, hips, skel, avatar, header, args.fps, args.tolerance)
-    return Converted(len(lm), tracked, inferred)
+    return Converted(len(lm), tracked, inferred, _span(float(lm.t[0]), float(lm.t[-1]), len(lm)))
 
 
 def _infer_pass(inp: str, args: argparse.Namespace, progress: Progress, estimators: EstimatorCache | None,
                 smooth: bool, lm_out: str | None, collect: bool, require_person: bool):
     """One inference pass over ``inp``: its frames streamed into the landmark file ``lm_out``
-    (if given) and, with ``collect``, kept. Returns (frames, with a person, Progress summary), and
+    (if given) and, with ``collect``, kept. Returns (frames, with a person, Progress summary, clip
+    seconds), and
     with ``collect`` also the frames and the landmark header. UserError when no frame could be read."""
     lheader, frames, total = open_inference(inp, args.mode, args.fps, args.threads, args.provider,
                                             smooth=smooth, estimators=estimators)
     progress.stage("inference", total=total, counting=True)
     collected: list[LandmarkFrame] = []
     n = tracked = 0
+    first = last = 0.0
     with contextlib.ExitStack() as stack:
         stack.enter_context(contextlib.closing(frames))
         stopped = stack.enter_context(_ctrl_c_ends_a_camera(inp))
@@ -407,6 +415,9 @@ def _infer_pass(inp: str, args: argparse.Namespace, progress: Progress, estimato
                     journal.write(f)
                 if collect:
                     collected.append(f)
+                if not n:
+                    first = f.t
+                last = f.t
                 n += 1
                 tracked += f.world is not None
                 progress.step()
@@ -416,7 +427,7 @@ def _infer_pass(inp: str, args: argparse.Namespace, progress: Progress, estimato
                 raise _no_person(inp, n)
         except OSError as exc:
             raise UserError(f"cannot write {lm_out}: {exc.strerror or exc}") from None
-    result = (n, tracked, progress.summary())
+    result = (n, tracked, progress.summary(), _span(first, last, n))
     return result + (collected, lheader) if collect else result
 
 
