@@ -21,8 +21,9 @@ setup_python() {
     if .venv/bin/python -m pip show -q opencv-python-headless >/dev/null 2>&1; then
       .venv/bin/python -m pip uninstall -q -y opencv-python-headless
     fi
-    # convert: tflite and onnx, which `posebridge models install` needs (a plain install has neither).
-    .venv/bin/python -m pip install -q -e '.[test,convert]' 2> >(grep -v -e 'BuildBackendWarning' -e '^ ' -e '^!!' -e '^\*' >&2 || true)
+    # convert: tflite and onnx, which `posebridge models install` needs (a plain install has neither);
+    # ray: `posebridge batch --ray`, so its tests run (tests/test_batch.py).
+    .venv/bin/python -m pip install -q -e '.[test,convert,ray]' 2> >(grep -v -e 'BuildBackendWarning' -e '^ ' -e '^!!' -e '^\*' >&2 || true)
     echo "$want" > "$stamp"
   fi
 }
