@@ -15,7 +15,8 @@ Which requests are answered (host names, origins, the token) is bridge/ws_policy
 Only files from fixed tables are served: a request path is looked up, never joined onto a folder,
 so there is no traversal and no listing. Files are streamed in chunks, each written only once the
 client has taken the one before (at most ``_HIGH_WATER`` + one chunk queued per connection, never
-a whole copy); at most ``max_connections`` connections at once, a request head must arrive within
+a whole copy); at most ``max_connections`` connections and
+``max_file_responses`` file downloads at once, a request head must arrive within
 ``head_timeout`` and a client that takes nothing for ``stall_timeout`` is dropped.
 
 ``publish`` encodes a frame once and hands it to every client's outbox; a task per client sends
@@ -84,6 +85,8 @@ def is_loopback(host: str) -> bool:
 
 #: Bytes a connection's write buffer may hold before a send waits for the client to take them.
 _HIGH_WATER = 64 * 1024
+#: The kernel's send buffer per connection (it doubles this): bounded, loopback still fast.
+_SNDBUF = 128 * 1024
 #: File responses are read and written this much at a time.
 _CHUNK = 64 * 1024
 #: A request head larger than this is refused (websockets' parser also bounds lines and headers).
@@ -153,7 +156,9 @@ class WsServer:
     #: Seconds a connection has to send its request head.
     head_timeout: float = 10.0
     #: Connections at once (WebSocket and HTTP); more are closed at once, unanswered.
-    max_connections: int = 256
+    max_connections: int = 512
+    #: File responses in progress at once; more are answered 503 (the stream is not held up).
+    max_file_responses: int = 64
 
     def __init__(self, host: str, port: int, avatar_path: str | Path | None, hello: dict,
                  status: Callable[[], dict] | None = None, allow_remote: bool = False,
@@ -181,6 +186,7 @@ class WsServer:
         self._latest: str | None = None
         self.published = 0
         self.refused = 0
+        self._file_responses = 0
         self._repeat = RepeatLimiter()
         self._loop: asyncio.AbstractEventLoop | None = None
         self._server: asyncio.Server | None = None
@@ -352,6 +358,14 @@ class WsServer:
     async def _connection(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
         conn = _Conn(reader, writer)
         writer.transport.set_write_buffer_limits(high=_HIGH_WATER)
+        sock = writer.get_extra_info("socket")
+        if sock is not None:
+            # The kernel would otherwise grow a stalled client's send buffer to tcp_wmem's maximum
+            # (4 MB by default): memory the machine holds per connection, outside this process.
+            try:
+                sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, _SNDBUF)
+            except OSError:
+                pass
         if len(self._conns) >= self.max_connections or (self._stopped is not None and self._stopped.is_set()):
             self.refused += 1
             self._note(logging.WARNING, "viewer: more than %d connections at once; refusing new ones",
@@ -450,6 +464,19 @@ class WsServer:
     async def _send_file(self, conn: _Conn, path: Path, content_type: str, cookie: str | None,
                          avatar: bool = False) -> None:
         """Stream ``path``: one chunk at a time, the next read only once the client took the last."""
+        if self._file_responses >= self.max_file_responses:
+            self._note(logging.WARNING, "viewer: more than %d file downloads at once; answering 503",
+                       self.max_file_responses)
+            await self._send_simple(conn, HTTPStatus.SERVICE_UNAVAILABLE, "posebridge: busy, try again\n")
+            return
+        self._file_responses += 1
+        try:
+            await self._stream_file(conn, path, content_type, cookie, avatar)
+        finally:
+            self._file_responses -= 1
+
+    async def _stream_file(self, conn: _Conn, path: Path, content_type: str, cookie: str | None,
+                           avatar: bool) -> None:
         try:
             fh = await asyncio.to_thread(open, path, "rb")
         except OSError as exc:
