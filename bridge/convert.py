@@ -376,7 +376,11 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
     if pose_outs:
         # The whole clip as arrays: the solver's batch path, then the bulk writers.
         progress.stage(f"solving {_frames(len(lm))}")
-        local, hips, solved = (solver or Solver(skel, cfg)).solve_rows(lm.t, lm.world, lm.tracked)
+        if solver is None:
+            solver = Solver(skel, cfg)
+        else:
+            solver.reset()       # a reused solver keeps the last clip's state otherwise (its outputs would differ)
+        local, hips, solved = solver.solve_rows(lm.t, lm.world, lm.tracked)
         header = PoseHeader(mirror=args.mirror, avatar=avatar_label(args.avatar),
                             extra={"source": lheader.source} if lheader.source else {})
         progress.stage(f"writing {_frames(len(lm))}")
