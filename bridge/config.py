@@ -53,6 +53,7 @@ class RunSettings:
     duration: float | None = None
     allow_remote: bool = False
     token: str | None = None
+    allow_origin: list[str] = field(default_factory=list)   # web page origins besides the viewer's own
     provider: str | None = None
     threads: int | None = None
     mode: str | None = None
@@ -66,10 +67,11 @@ _TYPES: dict[str, tuple[type, ...]] = {
     "avatar": (str,), "mirror": (bool,), "no_smoothing": (bool,),
     "smoothing": (str,), "smoothing_lag": (int,), "smoothing_strength": (int, float), "loop": (bool,), "speed": (int, float),
     "fps": (int, float), "duration": (int, float), "allow_remote": (bool,), "token": (str,),
-    "provider": (str,), "threads": (int,), "mode": (str,), "log_interval": (int, float),
+    "allow_origin": (list,), "provider": (str,), "threads": (int,), "mode": (str,), "log_interval": (int, float),
 }
 _PATHS = ("source", "avatar")
 _PATH_LISTS = ("record",)
+_LISTS = ("vmc", "record", "allow_origin")
 
 
 def _is_path_like(value: str) -> bool:
@@ -90,6 +92,8 @@ def load_config(path: str | os.PathLike) -> dict:
         raise FormatError(f"{path}: config is not UTF-8 text") from None
     except tomllib.TOMLDecodeError as exc:
         raise FormatError(f"{path}: not valid TOML: {exc}") from None
+    except RecursionError:   # tomllib parses nested arrays and tables recursively
+        raise FormatError(f"{path}: not valid TOML: nested too deeply") from None
     base = p.resolve().parent
     out: dict = {}
     for key, value in data.items():
@@ -97,7 +101,7 @@ def load_config(path: str | os.PathLike) -> dict:
         if name not in _TYPES:
             known = ", ".join(sorted(k.replace("_", "-") for k in _TYPES))
             raise FormatError(f"{path}: unknown setting {key!r} (known: {known})")
-        if name in ("vmc", "record") and isinstance(value, str):
+        if name in _LISTS and isinstance(value, str):
             value = [value]
         types = _TYPES[name]
         ok = isinstance(value, types) and not (isinstance(value, bool) and bool not in types)
@@ -105,12 +109,20 @@ def load_config(path: str | os.PathLike) -> dict:
             ok = all(isinstance(v, str) for v in value)
         if not ok:
             want = "a list of strings" if list in types else " or ".join(t.__name__ for t in types)
-            raise FormatError(f"{path}: setting {key!r} must be {want}, not {value!r}")
+            shown = repr(value) if len(repr(value)) <= 80 else repr(value)[:60] + "…"
+            raise FormatError(f"{path}: setting {key!r} must be {want}, not {shown}")
         if name in _PATHS and _is_path_like(value):
             value = str(base / value)
         elif name in _PATH_LISTS:
             value = [str(base / v) for v in value]
-        out[name] = float(value) if isinstance(value, int) and float in types else value
+        if isinstance(value, int) and float in types:
+            try:
+                value = float(value)
+            except OverflowError:   # a TOML integer past a double's range
+                raise FormatError(f"{path}: setting {key!r} is out of range") from None
+        elif isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2 ** 31:
+            raise FormatError(f"{path}: setting {key!r} is out of range")
+        out[name] = value
     return out
 
 

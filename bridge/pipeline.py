@@ -37,6 +37,7 @@ import threading
 import time
 from collections import deque
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable, Generic, Iterable, Protocol, TypeVar
 
 import numpy as np
@@ -172,6 +173,10 @@ class PipelineConfig:
     backoff_max: float = 1.0
     max_bad_in_row: int = 30
     late_reanchor_s: float = 0.25
+    #: A paced source whose next frame is due more than this (seconds of wall time) later is
+    #: re-anchored there (one line): a file's timestamp jump of days must not stall the replay
+    #: (nor overflow the timer: waits past ~9e9 s do).
+    max_gap_s: float = 60.0
     solve_backlog: int = 30
     max_wait_s: float | None = 0.005
     log_interval: float = 5.0
@@ -201,6 +206,12 @@ class _RateLog:
 def valid_image(img: Any) -> bool:
     return isinstance(img, np.ndarray) and img.dtype == np.uint8 and img.ndim in (2, 3) and img.size > 0 \
         and (img.ndim == 2 or img.shape[2] in (1, 3, 4))
+
+
+def _finite_pose(pose: Any) -> bool:
+    """Every rotation and the hips position finite (a NaN pose must reach no output)."""
+    return bool(np.isfinite(pose.t) and np.all(np.isfinite(pose.rotations))
+                and np.all(np.isfinite(pose.hips_position)))
 
 
 def valid_landmarks(frame: Any) -> bool:
@@ -270,9 +281,10 @@ class Pipeline:
         fps = getattr(source, "fps", None)
         self._step = 1.0 / fps if fps else 1.0 / 30.0
         self._out_step = 1.0 / (self.config.out_fps or fps or 30.0)
-        tel.set_info(source=getattr(source, "name", "?"), source_kind=source.kind,
+        # Names only, no folders: /status and the hello are readable by the viewer page.
+        tel.set_info(source=Path(str(getattr(source, "name", "?"))).name, source_kind=source.kind,
                      source_state="starting", outputs=[o.name for o in self.outputs],
-                     recording=[str(r.path) for r in self.recorders])
+                     recording=[Path(str(r.path)).name for r in self.recorders])
 
     # ---- lifecycle -------------------------------------------------------------------------------
     def start(self) -> None:
@@ -509,6 +521,10 @@ class Pipeline:
                     if anchor is None:
                         anchor = (now, t)
                     due = anchor[0] + (t - anchor[1]) / cfg.speed
+                    if due - now > cfg.max_gap_s:
+                        self._rate.warn("gap", "%s: a gap of %.3g s between frames; going on from the next frame",
+                                        src.name, (due - now) * cfg.speed)
+                        anchor, due = (now, t), now
                     if due > now:
                         # Wake early by the timer's usual lateness, so frames leave on schedule.
                         if stop.wait(max(0.0, due - now - overshoot)):
@@ -637,6 +653,12 @@ class Pipeline:
                     self._rate.warn("solve", "solver failed on a frame (%s); skipped", exc)
                     continue
                 tel.latency("solve", time.perf_counter() - t0)
+                if pose is not None and not _finite_pose(pose):
+                    # Never on VMC, the WebSocket or a recording (a .vrma would refuse the whole
+                    # session at stop): this frame is dropped and counted.
+                    tel.count("nonfinite_dropped")
+                    self._rate.warn("nonfinite", "the solver gave a non-finite pose; frame dropped")
+                    continue
                 if pose is None:
                     # The smoothing lag is filling: this frame's pose comes out with a later one.
                     tel.count("held")
@@ -674,6 +696,9 @@ class Pipeline:
         if not self.recorders:
             return
         for pose in poses:
+            if not _finite_pose(pose):
+                self.telemetry.count("nonfinite_dropped")
+                continue
             if pose.t < last_t:
                 pose.t = last_t
             last_t = pose.t

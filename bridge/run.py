@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import os
 import signal
 import sys
@@ -68,6 +69,9 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     a("--allow-remote", action="store_true", default=None,
       help="allow a non-loopback --ws address (needs --token)")
     a("--token", help="token WebSocket clients must give as ?token=…")
+    a("--allow-origin", metavar="URL", action="append",
+      help="a web page origin (https://host:port) besides the viewer's own that may open the stream "
+           "(repeatable; other pages are refused)")
     a("--provider", metavar="NAME", help=f"onnxruntime execution provider for inference: {PROVIDER_CHOICES} "
                                          "(those the installed onnxruntime has; default cpu)")
     a("--threads", type=int, help="inference threads")
@@ -101,6 +105,9 @@ def _setup_logging() -> None:
 #: ``--provider`` names (bridge.inference.runtime.PROVIDERS, written out here so that ``--help``
 #: does not load onnxruntime; tests/test_product_io.py checks the two agree).
 PROVIDER_CHOICES = "cpu, cuda, tensorrt, coreml, directml, openvino"
+
+#: ``--speed`` bounds: replay timing divides by it (1e-300 would overflow the clock arithmetic).
+MIN_SPEED, MAX_SPEED = 1e-3, 1e3
 
 #: An explicit ``--source camera:N`` that has not delivered a frame this long ends the run.
 CAMERA_GIVE_UP_S = 5.0
@@ -212,7 +219,8 @@ def _open_ws(s: cfgmod.RunSettings, host: str, port: int, hello: dict, status):
                             f"(remote clients then open the viewer with ?token=SECRET)")
     viewer = avatar_file(s.avatar)
     try:
-        server = WsServer(host, port, viewer, hello, status, allow_remote=s.allow_remote, token=s.token)
+        server = WsServer(host, port, viewer, hello, status, allow_remote=s.allow_remote, token=s.token,
+                          allow_origins=s.allow_origin)
         server.start()
     except OSError as exc:
         raise UserError(f"cannot listen on {host}:{port}: {exc.strerror or exc}") from None
@@ -240,6 +248,10 @@ def run_main(args: argparse.Namespace) -> int:
     s = cfgmod.resolve(args)
     if not s.speed > 0:
         raise UserError(f"--speed must be > 0, not {s.speed:g}")
+    if not MIN_SPEED <= s.speed <= MAX_SPEED:
+        raise UserError(f"--speed {s.speed:g}: choose from {MIN_SPEED:g} to {MAX_SPEED:g}")
+    if not (math.isfinite(s.log_interval) and s.log_interval >= 0):
+        raise UserError(f"--log-interval must be 0 (off) or a number of seconds > 0, not {s.log_interval:g}")
     if s.fps is not None and not s.fps > 0:
         raise UserError(f"--fps must be > 0, not {s.fps:g}")
     if s.duration is not None and not s.duration > 0:
@@ -277,7 +289,7 @@ def run_main(args: argparse.Namespace) -> int:
         vmc_status = (lambda: {"vmc": vmc.status()}) if vmc_targets else (lambda: {})
         if not s.no_ws:
             hello = PoseHeader(mirror=s.mirror, avatar=label).to_json()
-            hello["source"] = source.name
+            hello["source"] = Path(source.name).name   # a name only: a web page must not learn local paths
             # The viewer applies hips motion relative to the solver's rest hips (another avatar
             # height must not float or sink).
             hello["hips_rest"] = skeleton.rest[skeleton.index["hips"]].tolist()
@@ -367,9 +379,8 @@ def _banner(described: str, vmc_targets, ws, s: cfgmod.RunSettings) -> None:
     else:
         lines.append("  VMC      off")
     if ws is not None:
-        base = str(getattr(ws, "url", "") or f"http://{s.ws}/").rstrip("/")
-        base = base.replace("ws://", "http://").removesuffix("/ws")
-        lines.append(f"  viewer   {base}/   stream {base.replace('http://', 'ws://')}/ws   status {base}/status")
+        # The server's own URLs: with a token, its query follows the path (…/ws?token=T).
+        lines.append(f"  viewer   {ws.url}   stream {ws.ws_url}   status {ws.status_url}")
     else:
         lines.append("  viewer   off")
     for p in s.record:
