@@ -17,7 +17,7 @@ from numba.core import caching
 
 _HERE = Path(__file__).resolve().parent
 #: The core modules whose functions are compiled with ``cache=True``.
-SOURCES = ("filters.py", "quat.py", "solver.py")
+SOURCES = ("camera.py", "filters.py", "quat.py", "solver.py", "tilt.py")
 
 
 def _digest() -> str:

@@ -41,7 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from posebridge.core import filters, jit_cache
+from posebridge.core import camera, filters, jit_cache, tilt
 from posebridge.core import landmarks as L
 from posebridge.core.bones import SOLVED
 from posebridge.core.landmarks import MIRROR, LandmarkFrame
@@ -56,6 +56,8 @@ jit_cache.install()     # before any @njit(cache=True): the cache is keyed on al
 #: smoother over a whole clip, or none.
 SMOOTHING_MODES = ("live", "offline", "off")
 MAX_SMOOTHING_LAG = 3
+#: Where the hips' place on the floor starts (``SolverConfig.root``).
+ROOT_MODES = ("relative", "absolute")
 
 
 @dataclass
@@ -94,6 +96,14 @@ class SolverConfig:
     roll_lag_error_deg: float = 1.5     # …as long as the lower bone stays this close to its landmarks
     neck_share: float = 0.4
     foot_roll_weight: float = 0.25  # per frame, how fast a straight leg's roll follows its foot
+    # The avatar in the world (frames with image landmarks only): the camera's tilt taken out of
+    # every bone, the hips moving over the floor. False: today's solve (hips x, z at rest, the
+    # landmarks as the camera sees them).
+    root_motion: bool = True
+    root: str = "relative"      # "relative": the first tracked frame at the avatar's origin; "absolute": camera-relative
+    camera_fov_deg: float = camera.DEFAULT_FOV_DEG     # horizontal field of view
+    camera_aspect: float = camera.DEFAULT_ASPECT        # image width / height
+    camera_pitch_deg: float | None = None   # given (down > 0): no estimate; None: estimated
 
     def __post_init__(self) -> None:
         if self.smoothing is True or self.smoothing is False:
@@ -108,6 +118,12 @@ class SolverConfig:
         if isinstance(x, bool) or not isinstance(x, (int, float, np.floating)) or not (math.isfinite(x) and x > 0):
             raise ValueError(f"smoothing strength must be a number above 0, not {x!r}")
         self.smoothing_strength = float(x)
+        if self.root not in ROOT_MODES:
+            raise ValueError(f"root must be one of {', '.join(ROOT_MODES)}, not {self.root!r}")
+        camera.focal(float(self.camera_fov_deg), float(self.camera_aspect))      # (raises if out of range)
+        p = self.camera_pitch_deg
+        if p is not None and not (isinstance(p, (int, float, np.floating)) and math.isfinite(p) and -90.0 < p < 90.0):
+            raise ValueError(f"camera pitch must be between -90 and 90 degrees, not {p!r}")
 
     @property
     def smoothed(self) -> bool:
@@ -133,6 +149,11 @@ B_MAX = len(SOLVED)     # bones a skeleton can have in the solve (22)
 N_VEC = 26              # landmark vectors (see _vector_terms)
 N_TERMS = 6             # most landmarks in one vector
 N_GATE = 10             # most landmarks one bone's rotation needs
+#: What the filter smooths per frame: the 33 landmarks (levelled MediaPipe axes), then the root
+#: (the mid-hip's place relative to the camera, levelled, metres) at ``Z_ROOT``.
+Z_ROOT = 3 * L.COUNT
+N_Z = Z_ROOT + 3
+N_FIT = len(camera.FIT_POINTS)
 
 #: Landmark vectors: rows 0–6 the primary vectors of the hips, torso top, head, hands, feet bases,
 #: 7–13 their secondary vectors, 14–17 upper limb bones (joint a→b), 18–21 lower limb bones (b→c),
@@ -159,7 +180,9 @@ F_LIMB_MAX = _f.add(4)                  # hinge maximum (radians)
 F_LIMB_KNEE = _f.add(4)                 # 1.0 for knees (no 180° thigh roll), else 0.0
 F_REST_X = _f.add(L.COUNT * 3)          # the input the rest pose gives (MediaPipe axes)
 F_SIGMA = _f.add(L.COUNT)               # measurement noise per landmark (metres, per axis)
-F_Q = _f.add(3 * L.COUNT)               # process noise per coordinate (m²/s³)
+F_Q = _f.add(N_Z)                       # process noise per coordinate (m²/s³), the root's last
+F_FOCAL = _f.add(2)                     # fx, fy (image width and height units)
+F_ROOT_SD = _f.add(3)                   # the root's measurement noise per camera axis, per metre of depth
 F_LEG_CHAIN = _f.add(1)                 # the avatar's hip→knee→ankle length
 F_GROUND_OFFSET = _f.add(1)             # rest height of the foot landmarks
 F_REST_HIPS = _f.add(3)                 # rest hips position
@@ -188,6 +211,10 @@ I_LIMB_BONES = _i.add(4 * 3)            # upper, lower, end bone of each limb
 I_LIMB_VIS = _i.add(4 * 3)              # its joints' landmarks a, b, c (raw)
 I_FOOT_VIS = _i.add(4)                  # heels and toes (raw), left heel, left toe, right…
 I_GATE = _i.add(B_MAX * N_GATE)         # landmarks each bone's rotation needs (−1 pad)
+I_WORLD = _i.add(1)                     # 1: tilt and root motion (SolverConfig.root_motion)
+I_ABSOLUTE = _i.add(1)                  # 1: the root camera-relative, not from the first frame
+I_TILT_HELD = _i.add(1)                 # 1: the tilt estimate is not updated (offline's second pass)
+I_FIT = _i.add(N_FIT)                   # the landmarks the root is fitted to (raw)
 I_SIZE = _i.size
 
 _s = _Layout()      # state, float64
@@ -207,6 +234,14 @@ S_T_GOOD = _s.add(B_MAX)                # …and their times
 S_PREV_OUT = _s.add(B_MAX * 4)          # last output
 S_LAST_X = _s.add(L.COUNT * 3)          # last tracked (filtered) input, MediaPipe axes
 S_LAST_T = _s.add(1)                    # the last pushed frame's time (the filter's dt)
+S_TILT = _s.add(tilt.T_SIZE)            # the tilt estimate (core.tilt's block)
+S_ROOT0 = _s.add(3)                     # the first tracked frame's root (relative mode)…
+S_HAVE_ROOT0 = _s.add(1)                # …once there is one
+S_ORIGIN_FIT = _s.add(3 + 2 * 3)        # …as a line fit over ORIGIN_S: Σ1, Σt, Σt², per axis Σx, Σt·x
+S_T_ROOT0 = _s.add(1)                   # its time
+S_LEG_SUM = _s.add(1)                   # the person's leg length (hip→knee→ankle, m): sum…
+S_LEG_N = _s.add(1)                     # …over this many frames
+S_HIPS_XZ = _s.add(2)                   # the hips' place on the floor, last frame out (VRM1, m)
 #: The frames a fixed lag holds: time, tracked, and which landmarks were seen, per slot.
 RING_T, RING_TRACKED, RING_SEEN = 0, 1, 2
 RING_LEN = 2 + L.COUNT
@@ -263,6 +298,15 @@ NOISE_FACE, NOISE_BODY, NOISE_HAND, NOISE_FOOT = 0.006, 0.008, 0.015, 0.010
 #: Process noise (white acceleration, m²/s³) at strength 1, per landmark class: what fast dance
 #: needs (tuned on mocap, see README); hands and feet move fastest.
 MOTION_BODY, MOTION_HAND, MOTION_FOOT = 6.0, 12.0, 8.0
+#: The root's measurement noise per camera axis (x, y, z), per metre of depth: the fit's depth comes
+#: from the body's size in the image, several times less sure than its place across the image
+#: (measured on mocap with MediaPipe-level noise: 0.4 % of the depth, 0.06 % across); and its
+#: process noise (m²/s³): the hips move more smoothly than any landmark.
+NOISE_ROOT = (0.0008, 0.0008, 0.004)
+MOTION_ROOT = 1.0
+#: Seconds of roots whose line gives the first frame's place (the relative origin): the avatar's
+#: place may shift by the first frame's noise (centimetres) over this long, then stays.
+ORIGIN_S = 1.0
 
 
 def landmark_noise() -> tuple[np.ndarray, np.ndarray]:
@@ -644,49 +688,166 @@ def _solve_input(rf, ri, st, t, X, tracked, seen, out):
 
 
 @njit(cache=True)
+def _measure(rf, ri, st, t, rows, img, has_img, tracked, seen, z):
+    """What the filter takes from one frame, into ``z (N_Z,)``: the landmarks turned upright (the
+    camera's tilt taken out, MediaPipe axes) and the root, the mid-hip's place in the camera frame
+    (``core.camera.fit_root`` from ``img``, the frame's image rows, when ``has_img``); NaN for what
+    was not measured. Updates the tilt estimate (``core.tilt``) and the
+    person's leg length."""
+    if not tracked:
+        for j in range(N_Z):
+            z[j] = np.nan
+        return
+    if ri[I_WORLD] == 0:      # today's solve: the landmarks as the camera sees them, no root
+        for i in range(L.COUNT):
+            for c in range(3):
+                z[3 * i + c] = rows[i, c]
+        for c in range(3):
+            z[Z_ROOT + c] = np.nan
+        return
+    root = np.zeros(3)
+    root_ok = False
+    if has_img:
+        root_ok = camera.fit_root(rows, img, seen, ri[I_FIT:I_FIT + N_FIT], rf[F_FOCAL], rf[F_FOCAL + 1], root)
+        soles = np.empty((4, 3))
+        sole_ok = np.empty(4, dtype=np.bool_)
+        for j in range(4):
+            i = ri[I_FOOT_VIS + j]
+            sole_ok[j] = seen[i]
+            for c in range(3):
+                soles[j, c] = rows[i, c] + root[c]
+        # The legs (either side: the mirror does not matter here): their length, and whether both
+        # are straight (standing: the hips above the ankles show the vertical).
+        body = np.zeros(3)
+        straight = 0
+        chain_sum = 0.0
+        n_legs = 0
+        for hip, knee, ankle in ((L.LEFT_HIP, L.LEFT_KNEE, L.LEFT_ANKLE), (L.RIGHT_HIP, L.RIGHT_KNEE, L.RIGHT_ANKLE)):
+            if not (seen[hip] and seen[knee] and seen[ankle]):
+                continue
+            h, k, a = _v3(rows[hip], 0), _v3(rows[knee], 0), _v3(rows[ankle], 0)
+            d = _axpy(-1.0, a, h)
+            chain = math.sqrt(_dot(_axpy(-1.0, k, h), _axpy(-1.0, k, h))) + math.sqrt(_dot(_axpy(-1.0, a, k), _axpy(-1.0, a, k)))
+            chain_sum += chain
+            n_legs += 1
+            if math.sqrt(_dot(d, d)) >= tilt.STRAIGHT * chain:
+                straight += 1
+            for c in range(3):
+                body[c] += 0.5 * d[c]
+        if n_legs > 0:
+            st[S_LEG_SUM] += chain_sum / n_legs
+            st[S_LEG_N] += 1.0
+        if ri[I_TILT_HELD] == 0:
+            tilt.update(st, S_TILT, t, soles, sole_ok, root_ok, body, straight == 2)
+    u = _v3(st, S_TILT + tilt.T_UP)
+    for i in range(L.COUNT):
+        x, y, w = tilt.level(u, rows[i, 0], rows[i, 1], rows[i, 2])
+        z[3 * i], z[3 * i + 1], z[3 * i + 2] = x, y, w
+    for c in range(3):      # (camera frame: levelled as it is placed, by the tilt of that moment)
+        z[Z_ROOT + c] = root[c] if root_ok else np.nan
+
+
+@njit(cache=True)
+def _place(rf, ri, st, t, tracked, z):
+    """The hips' place on the floor (VRM1 x, z, metres on the avatar) into ``S_HIPS_XZ`` from the
+    (filtered) root at ``z[Z_ROOT:]`` (camera frame): relative to the first tracked frame's (or the
+    camera), both levelled by the tilt in use now (so a tilt still settling turns the whole track,
+    never shifts it), scaled by the avatar's leg over the person's. Without a root the last place
+    holds."""
+    if ri[I_WORLD] == 0 or not tracked:
+        return
+    if not (math.isfinite(z[Z_ROOT]) and math.isfinite(z[Z_ROOT + 1]) and math.isfinite(z[Z_ROOT + 2])):
+        return
+    u = _v3(st, S_TILT + tilt.T_UP)
+    rx, _, rz = tilt.level(u, z[Z_ROOT], z[Z_ROOT + 1], z[Z_ROOT + 2])
+    p0x = p0z = 0.0
+    if ri[I_ABSOLUTE] == 0:
+        if st[S_HAVE_ROOT0] == 0.0:
+            st[S_HAVE_ROOT0] = 1.0
+            st[S_T_ROOT0] = t
+        h = t - st[S_T_ROOT0]
+        if h <= ORIGIN_S:
+            # One frame's root is as noisy as the fit (a far person's depth by centimetres): the
+            # first frame's place is the line through the first ORIGIN_S of roots at that frame.
+            o = S_ORIGIN_FIT
+            st[o] += 1.0
+            st[o + 1] += h
+            st[o + 2] += h * h
+            det = st[o] * st[o + 2] - st[o + 1] * st[o + 1]
+            for c in range(3):
+                st[o + 3 + 2 * c] += z[Z_ROOT + c]
+                st[o + 4 + 2 * c] += h * z[Z_ROOT + c]
+                sx, stx = st[o + 3 + 2 * c], st[o + 4 + 2 * c]
+                if st[o] >= 3.0 and det > 1e-12:
+                    st[S_ROOT0 + c] = (st[o + 2] * sx - st[o + 1] * stx) / det
+                else:
+                    st[S_ROOT0 + c] = sx / st[o]
+        p0x, _, p0z = tilt.level(u, st[S_ROOT0], st[S_ROOT0 + 1], st[S_ROOT0 + 2])
+    n = st[S_LEG_N]
+    scale = rf[F_LEG_CHAIN] / max(st[S_LEG_SUM] / n, 1e-6) if n > 0.0 else 1.0
+    st[S_HIPS_XZ] = rf[F_REST_HIPS] + rf[F_SIGN] * scale * (rx - p0x)
+    st[S_HIPS_XZ + 1] = rf[F_REST_HIPS + 2] + rf[F_SIGN + 2] * scale * (rz - p0z)
+
+
+@njit(cache=True)
+def _solve_z(rf, ri, st, t, z, tracked, seen, out):
+    """Solve one frame from what the filter gives, ``z (N_Z,)`` (:func:`_measure`'s layout).
+    Returns ``(True, t, tracked, hips height)``; the hips' place goes to ``S_HIPS_XZ``."""
+    X = z[:Z_ROOT].copy().reshape((L.COUNT, 3))
+    y = _solve_input(rf, ri, st, t, X, tracked, seen, out)
+    _place(rf, ri, st, t, tracked, z)
+    return True, t, tracked, y
+
+
+@njit(cache=True)
 def _emit(rf, ri, st, k, smoothed, out):
-    """Solve held frame number ``k`` (its slot in the lag's ring) with its smoothed landmarks
-    ``smoothed (99,)``. Returns ``(True, t, tracked, hips height)``."""
+    """Solve held frame number ``k`` (its slot in the lag's ring) with its smoothed measurement
+    ``smoothed (N_Z,)``. Returns ``(True, t, tracked, hips height)``."""
     o = S_RING + (k % (ri[I_LAG] + 1)) * RING_LEN
     t = st[o + RING_T]
     tracked = st[o + RING_TRACKED] > 0.0
     seen = np.empty(L.COUNT, dtype=np.bool_)
     for i in range(L.COUNT):
         seen[i] = st[o + RING_SEEN + i] > 0.0
-    X = smoothed.reshape((L.COUNT, 3)).copy()
-    return True, t, tracked, _solve_input(rf, ri, st, t, X, tracked, seen, out)
+    return _solve_z(rf, ri, st, t, smoothed, tracked, seen, out)
 
 
 @njit(cache=True)
-def _step(rf, ri, st, kf, hist, meta, t, rows, tracked, flush, out):
+def _variances(rf, vis, z, r):
+    """The measurement variances of one frame, ``r (N_Z,)``: per landmark from its visibility
+    ``vis (33,)``, then the root's from its depth in ``z`` (:func:`_measure`'s layout)."""
+    filters.measurement_variance(rf[F_SIGMA:F_SIGMA + L.COUNT], vis, r[:Z_ROOT])
+    depth = z[Z_ROOT + 2] if z[Z_ROOT + 2] > 0.5 else 0.5       # (NaN: not measured, any value)
+    for c in range(3):
+        r[Z_ROOT + c] = (rf[F_ROOT_SD + c] * depth) ** 2
+
+
+@njit(cache=True)
+def _step(rf, ri, st, kf, hist, meta, t, rows, img, has_img, tracked, flush, out):
     """One frame in: ``rows (33, ≥4)`` MediaPipe world rows (x, y, z, visibility) at time ``t``
-    (s), ``tracked`` whether it holds a person. One frame out, into ``out (B, 4)``: this one, or
-    with a fixed lag the one that many frames back (none while the lag fills). With ``flush`` (the
-    end of a stream) nothing goes in, and the oldest frame the lag still holds comes out. Returns
-    ``(emitted, t, tracked, hips height)`` of the frame out. ``kf, hist, meta``: the filter's state
+    (s), ``tracked`` whether it holds a person, ``img (33, ≥2)`` its image rows when ``has_img``.
+    One frame out, into ``out (B, 4)``: this one, or with a fixed lag the one that many frames back
+    (none while the lag fills). With ``flush`` (the end of a stream) nothing goes in, and the oldest
+    frame the lag still holds comes out. Returns ``(emitted, t, tracked, hips height)`` of the frame
+    out (its place on the floor in ``S_HIPS_XZ``). ``kf, hist, meta``: the filter's state
     (``core.filters.fixed_lag_state``), used when ``I_FILTER`` is set."""
-    smoothed = np.empty(3 * L.COUNT)
+    smoothed = np.empty(N_Z)
     if flush:
         if ri[I_FILTER] == 0 or not filters.fixed_lag_flush(kf, hist, meta, smoothed):
             return False, 0.0, False, 0.0
         return _emit(rf, ri, st, meta[filters.M_EMITTED] - 1, smoothed, out)
     seen = np.empty(L.COUNT, dtype=np.bool_)
     tracked = _seen_input(rf, rows, tracked, seen)
+    z = np.empty(N_Z)
+    _measure(rf, ri, st, t, rows, img, has_img, tracked, seen, z)
     if ri[I_FILTER] == 0:
-        X = np.empty((L.COUNT, 3))
-        for i in range(L.COUNT):
-            for c in range(3):
-                X[i, c] = rows[i, c]
-        return True, t, tracked, _solve_input(rf, ri, st, t, X, tracked, seen, out)
+        return _solve_z(rf, ri, st, t, z, tracked, seen, out)
     # The filter sees every frame: a frame without a person is a prediction (NaN measurement).
-    z = np.empty(3 * L.COUNT)
-    r = np.empty(3 * L.COUNT)
+    r = np.empty(N_Z)
     vis = np.empty(L.COUNT)
     for i in range(L.COUNT):
         vis[i] = rows[i, 3]
-        for c in range(3):
-            z[3 * i + c] = rows[i, c] if tracked else np.nan
-    filters.measurement_variance(rf[F_SIGMA:F_SIGMA + L.COUNT], vis, r)
+    _variances(rf, vis, z, r)
     k = meta[filters.M_PUSHED]
     o = S_RING + (k % (ri[I_LAG] + 1)) * RING_LEN
     st[o + RING_T] = t
@@ -695,31 +856,60 @@ def _step(rf, ri, st, kf, hist, meta, t, rows, tracked, flush, out):
         st[o + RING_SEEN + i] = 1.0 if seen[i] else 0.0
     dt = t - st[S_LAST_T] if k > 0 else 0.0
     st[S_LAST_T] = t
-    if not filters.fixed_lag_push(kf, hist, meta, z, r, rf[F_Q:F_Q + 3 * L.COUNT], dt, smoothed):
+    if not filters.fixed_lag_push(kf, hist, meta, z, r, rf[F_Q:F_Q + N_Z], dt, smoothed):
         return False, t, tracked, 0.0
     return _emit(rf, ri, st, meta[filters.M_EMITTED] - 1, smoothed, out)
 
 
 @njit(cache=True)
-def _run(rf, ri, st, kf, hist, meta, t, rows, tracked, out, hips_y):
-    """The batch path: :func:`_step` over frames ``t (N,)``, ``rows (N, 33, ≥4)``, ``tracked
-    (N,)``, then the lag's flush: the N frames out, in order, into ``out (N, B, 4)``, ``tracked``
-    (overwritten) and ``hips_y (N,)``. Returns how many came out (N unless frames were held from
-    before)."""
+def _put_hips(st, y, hips):
+    hips[0], hips[1], hips[2] = st[S_HIPS_XZ], y, st[S_HIPS_XZ + 1]
+
+
+@njit(cache=True)
+def _run(rf, ri, st, kf, hist, meta, t, rows, imgs, has_img, tracked, out, hips):
+    """The batch path: :func:`_step` over frames ``t (N,)``, ``rows (N, 33, ≥4)``, ``imgs (N, 33,
+    ≥2)`` (where ``has_img (N,)``), ``tracked (N,)``, then the lag's flush: the N frames out, in
+    order, into ``out (N, B, 4)``, ``tracked`` (overwritten) and ``hips (N, 3)``. Returns how many
+    came out (N unless frames were held from before)."""
     m = 0
     n = len(t)
     for j in range(n):
-        emitted, _, tr, y = _step(rf, ri, st, kf, hist, meta, t[j], rows[j], tracked[j], False, out[m])
+        emitted, _, tr, y = _step(rf, ri, st, kf, hist, meta, t[j], rows[j], imgs[j], has_img[j], tracked[j],
+                                  False, out[m])
         if emitted:
-            tracked[m], hips_y[m] = tr, y
+            tracked[m] = tr
+            _put_hips(st, y, hips[m])
             m += 1
     while m < n:
-        emitted, _, tr, y = _step(rf, ri, st, kf, hist, meta, 0.0, rows[0], False, True, out[m])
+        emitted, _, tr, y = _step(rf, ri, st, kf, hist, meta, 0.0, rows[0], imgs[0], False, False, True, out[m])
         if not emitted:
             break
-        tracked[m], hips_y[m] = tr, y
+        tracked[m] = tr
+        _put_hips(st, y, hips[m])
         m += 1
     return m
+
+
+@njit(cache=True)
+def _measure_run(rf, ri, st, t, rows, imgs, has_img, tracked, seen, Z, R):
+    """Offline, first half: :func:`_measure` over a whole sequence into ``Z, R (N, N_Z)`` (the
+    measurements and their variances), ``seen (N, 33)`` and ``tracked (N,)`` (overwritten)."""
+    for j in range(len(t)):
+        tracked[j] = _seen_input(rf, rows[j], tracked[j], seen[j])
+        _measure(rf, ri, st, t[j], rows[j], imgs[j], has_img[j], tracked[j], seen[j], Z[j])
+        vis = np.empty(L.COUNT)
+        for i in range(L.COUNT):
+            vis[i] = rows[j, i, 3]
+        _variances(rf, vis, Z[j], R[j])
+
+
+@njit(cache=True)
+def _run_z(rf, ri, st, t, Z, tracked, seen, out, hips):
+    """Offline, second half: :func:`_solve_z` over the smoothed measurements ``Z (N, N_Z)``."""
+    for j in range(len(t)):
+        _, _, _, y = _solve_z(rf, ri, st, t[j], Z[j], tracked[j], seen[j], out[j])
+        _put_hips(st, y, hips[j])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -786,6 +976,9 @@ def _build_rig(skel: Skeleton, cfg: SolverConfig) -> _Rig:
     sigma, q = landmark_noise()
     rf[F_SIGMA:F_SIGMA + L.COUNT] = sigma          # (raw indices: left and right alike)
     rf[F_Q:F_Q + 3 * L.COUNT] = np.repeat(q * cfg.smoothing_strength, 3)
+    rf[F_Q + Z_ROOT:F_Q + N_Z] = MOTION_ROOT * cfg.smoothing_strength
+    rf[F_FOCAL:F_FOCAL + 2] = camera.focal(float(cfg.camera_fov_deg), float(cfg.camera_aspect))
+    rf[F_ROOT_SD:F_ROOT_SD + 3] = NOISE_ROOT
     legs = [np.linalg.norm(mk[L.LEFT_KNEE] - mk[L.LEFT_HIP]) + np.linalg.norm(mk[L.LEFT_ANKLE] - mk[L.LEFT_KNEE]),
             np.linalg.norm(mk[L.RIGHT_KNEE] - mk[L.RIGHT_HIP]) + np.linalg.norm(mk[L.RIGHT_ANKLE] - mk[L.RIGHT_KNEE])]
     rf[F_LEG_CHAIN] = np.mean(legs)
@@ -815,6 +1008,10 @@ def _build_rig(skel: Skeleton, cfg: SolverConfig) -> _Rig:
         ri[I_LIMB_BONES + 3 * k:I_LIMB_BONES + 3 * k + 3] = (ix[s + a], ix[s + b], ix[s + c])
         ri[I_LIMB_VIS + 3 * k:I_LIMB_VIS + 3 * k + 3] = perm[list(joints)]
     ri[I_FOOT_VIS:I_FOOT_VIS + 4] = perm[list(_FEET)]
+    ri[I_WORLD] = int(cfg.root_motion)
+    ri[I_ABSOLUTE] = int(cfg.root == "absolute")
+    ri[I_TILT_HELD] = 0
+    ri[I_FIT:I_FIT + N_FIT] = camera.FIT_POINTS
     # Visibility gates: which landmarks must be seen for each bone's rotation to count.
     trunk = [L.LEFT_HIP, L.RIGHT_HIP, L.LEFT_SHOULDER, L.RIGHT_SHOULDER]
     face = [L.LEFT_EAR, L.RIGHT_EAR, L.NOSE, L.LEFT_EYE, L.RIGHT_EYE]
@@ -838,8 +1035,11 @@ def _build_rig(skel: Skeleton, cfg: SolverConfig) -> _Rig:
 MAX_COORD = 10.0
 
 
-def _new_state() -> np.ndarray:
+def _new_state(rig: _Rig, cfg: SolverConfig) -> np.ndarray:
     st = np.zeros(S_SIZE)
+    given = None if cfg.camera_pitch_deg is None else tilt.up_from_pitch_roll(cfg.camera_pitch_deg)
+    tilt.new_state(st, S_TILT, given)
+    st[S_HIPS_XZ], st[S_HIPS_XZ + 1] = rig.rest_hips[0], rig.rest_hips[2]
     st[S_T_HIPS] = -math.inf
     st[S_T_GOOD:S_T_GOOD + B_MAX] = -math.inf
     st[S_LAST_GOOD + 3:S_LAST_GOOD + 4 * B_MAX:4] = 1.0      # identity
@@ -869,8 +1069,8 @@ class Solver:
 
     def reset(self) -> None:
         """Forget every frame seen: the next one starts afresh."""
-        self._st = _new_state()
-        self._kf, self._hist, self._meta = filters.fixed_lag_state(3 * L.COUNT, self._rig.ri[I_LAG])
+        self._st = _new_state(self._rig, self.config)
+        self._kf, self._hist, self._meta = filters.fixed_lag_state(N_Z, self._rig.ri[I_LAG])
 
     @property
     def held(self) -> int:
@@ -878,9 +1078,51 @@ class Solver:
         return int(self._meta[filters.M_PUSHED] - self._meta[filters.M_EMITTED]) if self._rig.ri[I_FILTER] else 0
 
     def _pose(self, out: np.ndarray, t: float, tracked: bool, y: float) -> Pose:
-        hips = self._rig.rest_hips.copy()
-        hips[1] = y
+        hips = np.array([self._st[S_HIPS_XZ], y, self._st[S_HIPS_XZ + 1]])
         return Pose(t, bool(tracked), self._rig.names, out, hips)
+
+    def set_image_size(self, width: int, height: int) -> None:
+        """The source's frame size in pixels (the camera model's aspect ratio); takes effect from
+        the next frame."""
+        if not (width > 0 and height > 0):
+            raise ValueError(f"image size must be positive, not {width} × {height}")
+        self.config.camera_aspect = width / height
+        self._rig.rf[F_FOCAL:F_FOCAL + 2] = camera.focal(float(self.config.camera_fov_deg), width / height)
+
+    @property
+    def tilt(self) -> dict:
+        """The camera tilt in use: ``source`` (``none`` while there is no evidence yet: a level
+        camera is assumed; ``body``: the body's vertical, the fallback; ``floor``: the soles;
+        ``given``: ``camera_pitch_deg``; ``off`` without root motion), ``pitch_deg`` (down > 0)
+        and ``roll_deg``."""
+        if not self._rig.ri[I_WORLD]:
+            return {"source": "off", "pitch_deg": 0.0, "roll_deg": 0.0}
+        o = S_TILT
+        pitch, roll = tilt.pitch_roll(self._st[o + tilt.T_UP:o + tilt.T_UP + 3])
+        return {"source": tilt.SOURCES[int(self._st[o + tilt.T_SOURCE])], "pitch_deg": round(pitch, 2),
+                "roll_deg": round(roll, 2)}
+
+    def recalibrate(self) -> None:
+        """Forget the tilt evidence and estimate it afresh from the next frames (a given pitch
+        stays); the applied tilt turns to the new estimate at the fast rate, never jumps."""
+        o = S_TILT
+        if self._st[o + tilt.T_SOURCE] == tilt.SRC_GIVEN:
+            return
+        up = self._st[o + tilt.T_UP:o + tilt.T_UP + 3].copy()
+        have = self._st[o + tilt.T_HAVE]
+        tilt.new_state(self._st, o)
+        self._st[o + tilt.T_UP:o + tilt.T_UP + 3] = up
+        self._st[o + tilt.T_HAVE] = have
+
+    @staticmethod
+    def _image(image) -> tuple[np.ndarray, bool]:
+        """Image rows as the step reads them (``(33, ≥2)``), and whether there are any."""
+        if image is None:
+            return _NO_IMAGE, False
+        img = np.ascontiguousarray(image, dtype=np.float64)
+        if img.ndim != 2 or img.shape[0] != L.COUNT or img.shape[1] < 2:
+            raise ValueError(f"image rows must be (33, ≥2), not {img.shape}")
+        return img, True
 
     # -- live path ----------------------------------------------------------------------------
 
@@ -893,12 +1135,13 @@ class Solver:
         rows = self._zeros if rows is None else np.ascontiguousarray(rows, dtype=np.float64)
         if rows.ndim != 2 or rows.shape[0] != L.COUNT or rows.shape[1] < 4:     # (the step reads 33 × 4)
             raise ValueError(f"landmark rows must be (33, ≥4), not {rows.shape}")
+        img, has_img = self._image(frame.image if tracked else None)
         out = np.empty((len(rig.names), 4))
         t = float(frame.t)
         if not math.isfinite(t):
             raise ValueError(f"frame time must be a finite number of seconds, not {frame.t!r}")
         emitted, t, tracked, y = _step(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta,
-                                       t, rows, tracked, False, out)
+                                       t, rows, img, has_img, tracked, False, out)
         return self._pose(out, t, tracked, y) if emitted else None
 
     def flush(self) -> list[Pose]:
@@ -908,7 +1151,7 @@ class Solver:
         while True:
             out = np.empty((len(rig.names), 4))
             emitted, t, tracked, y = _step(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta,
-                                           0.0, self._zeros, False, True, out)
+                                           0.0, self._zeros, _NO_IMAGE, False, False, True, out)
             if not emitted:
                 return poses
             poses.append(self._pose(out, t, tracked, y))
@@ -922,20 +1165,26 @@ class Solver:
         t = np.fromiter((f.t for f in frames), dtype=np.float64, count=n)
         tracked = np.fromiter((f.world is not None for f in frames), dtype=bool, count=n)
         rows = np.zeros((n, L.COUNT, 5))
+        image = None
         for i, f in enumerate(frames):
             if f.world is not None:
                 rows[i] = f.world
-        local, hips, tracked = self.solve_rows(t, rows, tracked)
+                if f.image is not None:
+                    if image is None:
+                        image = np.full((n, L.COUNT, 3), np.nan)
+                    image[i] = np.asarray(f.image, dtype=np.float64)[:, :3]
+        local, hips, tracked = self.solve_rows(t, rows, tracked, image)
         names = self._rig.names
         return [Pose(float(t[i]), bool(tracked[i]), names, local[i], hips[i]) for i in range(n)]
 
-    def solve_rows(self, t: np.ndarray, rows: np.ndarray, tracked: np.ndarray | None = None
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def solve_rows(self, t: np.ndarray, rows: np.ndarray, tracked: np.ndarray | None = None,
+                   image: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """A sequence as arrays: times ``(N,)``, MediaPipe world rows ``(N, 33, ≥4)`` (x, y, z,
-        visibility), and which frames have a person. Rows with NaN/inf or far-off landmarks count
-        as no person. Returns local rotations ``(N, B, 4)``, hips positions ``(N, 3)`` and
-        ``tracked``, one for each frame in: a fixed lag is flushed at the end (frames that earlier
-        ``solve`` calls still hold must be taken with ``flush`` first)."""
+        visibility), which frames have a person, and optionally MediaPipe image rows ``(N, 33,
+        ≥2)`` (a frame whose image rows hold NaN has none: no root for it). Rows with NaN/inf or
+        far-off landmarks count as no person. Returns local rotations ``(N, B, 4)``, hips positions
+        ``(N, 3)`` and ``tracked``, one for each frame in: a fixed lag is flushed at the end (frames
+        that earlier ``solve`` calls still hold must be taken with ``flush`` first)."""
         if self.held:
             raise ValueError("the solver holds frames from earlier solve() calls: flush() them first")
         t = np.ascontiguousarray(t, dtype=np.float64)
@@ -945,43 +1194,48 @@ class Solver:
             raise ValueError("frame times must be finite numbers of seconds")
         if rows.ndim != 3 or rows.shape[:2] != (n, L.COUNT) or rows.shape[2] < 4:
             raise ValueError(f"rows must be (frames, 33, ≥4) for {n} frames, not {rows.shape}")
+        if image is None:
+            imgs, has_img = np.zeros((max(n, 1), L.COUNT, 2)), np.zeros(n, dtype=bool)
+        else:
+            imgs = np.ascontiguousarray(image, dtype=np.float64)
+            if imgs.ndim != 3 or imgs.shape[:2] != (n, L.COUNT) or imgs.shape[2] < 2:
+                raise ValueError(f"image rows must be (frames, 33, ≥2) for {n} frames, not {imgs.shape}")
+            has_img = np.isfinite(imgs[:, :, :2]).all(axis=(1, 2))
         tracked = np.ones(n, dtype=bool) if tracked is None else np.array(tracked, dtype=bool)
         rig = self._rig
-        if self.config.smoothing == "offline" and n:
-            rows, rig = self._smooth_offline(t, rows, tracked), self._offline_rig()
-        return self._solve_rows(t, rows, tracked, rig)
-
-    def _offline_rig(self) -> _Rig:
-        rig = self._rig
-        ri = rig.ri.copy()
-        ri[I_FILTER] = ri[I_LAG] = 0
-        return _Rig(rig.rf, ri, rig.names, rig.rest_hips)
-
-    def _smooth_offline(self, t: np.ndarray, rows: np.ndarray, tracked: np.ndarray) -> np.ndarray:
-        """The rows with their landmarks smoothed forward and backward over the whole sequence
-        (``core.filters.rts_smooth``); frames without a person are gaps the smoother bridges."""
-        n = len(t)
-        xyz = rows[:, :, :3]
-        ok = tracked & np.all(np.abs(xyz) <= MAX_COORD, axis=(1, 2))     # (NaN fails too)
-        Z = np.where(ok[:, None, None], xyz, np.nan).reshape(n, 3 * L.COUNT)
-        R = np.empty((n, 3 * L.COUNT))
-        rf = self._rig.rf
-        filters.measurement_variances(rf[F_SIGMA:F_SIGMA + L.COUNT], np.ascontiguousarray(rows[:, :, 3]), R)
-        smoothed = np.empty_like(Z)
-        filters.rts_smooth(t, Z, R, rf[F_Q:F_Q + 3 * L.COUNT], smoothed)
-        out = rows.copy()
-        out[ok, :, :3] = smoothed.reshape(n, L.COUNT, 3)[ok]
-        return out
-
-    def _solve_rows(self, t, rows, tracked, rig):
-        n = len(t)
         local = np.empty((n, len(rig.names), 4))
-        hips_y = np.empty(n)
-        _run(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta, t, rows, tracked, local, hips_y)
         hips = np.empty((n, 3))
-        hips[:] = rig.rest_hips
-        hips[:, 1] = hips_y
+        if self.config.smoothing == "offline" and n:
+            self._solve_offline(t, rows, imgs, has_img, tracked, local, hips)
+        else:
+            _run(rig.rf, rig.ri, self._st, self._kf, self._hist, self._meta, t, rows, imgs, has_img, tracked,
+                 local, hips)
         return local, hips, tracked
+
+    def _solve_offline(self, t, rows, imgs, has_img, tracked, local, hips) -> None:
+        """The whole sequence measured (:func:`_measure`), its measurements smoothed forward and
+        backward (``core.filters.rts_smooth``: frames without a person are gaps the smoother
+        bridges), then solved. Offline looks ahead for the tilt too: a first measuring pass
+        gathers the whole clip's evidence, so every frame is levelled by the settled estimate."""
+        n = len(t)
+        rf, ri = self._rig.rf, self._rig.ri
+        seen = np.empty((n, L.COUNT), dtype=np.bool_)
+        Z, R = np.empty((n, N_Z)), np.empty((n, N_Z))
+        if ri[I_WORLD] and has_img.any():
+            ahead = self._st.copy()
+            _measure_run(rf, ri, ahead, t, rows, imgs, has_img, tracked.copy(), seen, Z, R)
+            o = S_TILT
+            self._st[o:o + tilt.T_SIZE] = ahead[o:o + tilt.T_SIZE]
+            ri = ri.copy()
+            ri[I_TILT_HELD] = 1         # the clip's evidence is in: every frame gets its estimate
+        _measure_run(rf, ri, self._st, t, rows, imgs, has_img, tracked, seen, Z, R)
+        smoothed = np.empty_like(Z)
+        filters.rts_smooth(t, Z, R, rf[F_Q:F_Q + N_Z], smoothed)
+        _run_z(rf, ri, self._st, t, smoothed, tracked, seen, local, hips)
+
+
+#: The image rows of a frame without any (never read).
+_NO_IMAGE = np.zeros((L.COUNT, 2))
 
 
 def solve_batch(frames: list[LandmarkFrame], skeleton: Skeleton, config: SolverConfig | None = None) -> list[Pose]:

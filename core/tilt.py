@@ -1,0 +1,242 @@
+"""The camera's tilt from the person: which way is up, in the camera frame.
+
+Frame: the camera frame of ``core.camera`` (MediaPipe axes: x = image right, y = image down, z away
+from the camera; metres). "Up" is a unit vector in it, against gravity; a level camera sees
+``(0, −1, 0)``; one pitched down by θ (no roll) sees ``(0, −cos θ, −sin θ)``.
+
+Two witnesses, the first that has seen enough wins:
+
+- the floor: heel and toe points that stand still (under ``STILL_SPEED`` over ``STILL_SPAN`` s) and
+  low (within ``LOW_BAND`` of the floor seen so far) lie on it; their scatter, gathered over many
+  frames with a slow forgetting (``MEMORY_S``), is flat, and its flattest direction is up. Needs the
+  absolute points (the root from ``core.camera.fit_root`` plus the world landmarks).
+- the body's vertical: hips above the ankles while both legs are straight (standing), averaged.
+
+The up vector applied (``T_UP``) starts at the first estimate and then turns toward the newest one
+at a bounded rate: fast for the first seconds of each witness (``FAST_DEG_S`` for ``FAST_S``),
+slowly after (``SLOW_DEG_S``), so it never jumps. Everything here is compiled and called by the solver's step;
+the state is a block of the step's flat state array starting at offset ``o``.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from posebridge.core import jit_cache
+
+jit_cache.install()     # before any @njit(cache=True)
+
+STILL_SPEED = 0.3       # m/s: a sole point slower than this over STILL_SPAN is standing
+STILL_SPAN = 0.15       # s
+LOW_BAND = 0.05         # m above the floor estimate (or the lowest sole point before there is one)
+MEMORY_S = 30.0         # s: time constant of the evidence's forgetting
+MIN_FLOOR_POINTS = 40.0     # weighted points before the floor counts…
+MIN_FLOOR_SPREAD = 0.04     # …spread this far (m, std) in both directions of the floor…
+MAX_FLATNESS = 0.2          # …and this flat (smallest / middle eigenvalue)
+MIN_BODY_FRAMES = 1.0       # standing frames before the body's vertical counts (from the first: better than level)
+STRAIGHT = 0.96             # hip–ankle distance over the leg's length: a straight leg
+FAST_DEG_S, FAST_S, SLOW_DEG_S = 30.0, 3.0, 3.0
+
+#: What the applied up vector came from (``T_SOURCE``; ``SOURCES`` names them).
+SRC_NONE, SRC_BODY, SRC_FLOOR, SRC_GIVEN = 0, 1, 2, 3
+SOURCES = ("none", "body", "floor", "given")
+
+RING = 8                # frames of sole points kept for the stillness test
+_RING_ROW = 1 + 4 * 4   # time, then per sole point x, y, z, valid
+
+# Offsets within the block.
+T_HAVE = 0              # 1.0 once an up vector is applied
+T_UP = 1                # the applied up vector (3)
+T_SOURCE = 4
+T_T_EST = 5             # time of the first estimate (the fast window starts there)
+T_T_LAST = 6            # time of the last update
+T_W = 7                 # floor evidence: weight, Σw·p (3), Σw·p pᵀ (6: xx xy xz yy yz zz)
+T_BODY = 17             # body evidence: weight, Σw·up (3)
+T_RING_K = 21           # ring frames pushed
+T_RING = 22
+T_SIZE = T_RING + RING * _RING_ROW
+
+
+def new_state(st: np.ndarray, o: int, given_up: np.ndarray | None = None) -> None:
+    """Reset the block at ``st[o:o + T_SIZE]``; with ``given_up`` (a camera-frame up vector) it is
+    applied as is and never estimated."""
+    st[o:o + T_SIZE] = 0.0
+    st[o + T_UP:o + T_UP + 3] = (0.0, -1.0, 0.0)
+    if given_up is not None:
+        u = np.asarray(given_up, dtype=np.float64)
+        st[o + T_UP:o + T_UP + 3] = u / np.linalg.norm(u)
+        st[o + T_HAVE] = 1.0
+        st[o + T_SOURCE] = SRC_GIVEN
+
+
+def up_from_pitch_roll(pitch_deg: float, roll_deg: float = 0.0) -> np.ndarray:
+    """The up vector a camera pitched down by ``pitch_deg`` and rolled by ``roll_deg`` (clockwise
+    as the camera sees it: the image's right side lower) sees."""
+    p, r = math.radians(pitch_deg), math.radians(roll_deg)
+    return np.array([math.sin(r) * math.cos(p), -math.cos(r) * math.cos(p), -math.sin(p)])
+
+
+def pitch_roll(up: np.ndarray) -> tuple[float, float]:
+    """Inverse of :func:`up_from_pitch_roll`: ``(pitch, roll)`` in degrees (pitch > 0 looks down)."""
+    u = np.asarray(up, dtype=np.float64)
+    u = u / np.linalg.norm(u)
+    return math.degrees(math.asin(max(-1.0, min(1.0, -u[2])))), math.degrees(math.atan2(u[0], -u[1]))
+
+
+@njit(cache=True)
+def level(u, x, y, z):
+    """``(x, y, z)`` (camera frame) turned by the smallest rotation taking unit ``u`` to
+    ``(0, −1, 0)``: the same vector in a level frame (gravity along +y, heading kept)."""
+    # k = u × g, c = u · g with g = (0, −1, 0).
+    kx, ky, kz = u[2], 0.0, -u[0]
+    c = -u[1]
+    s = (kx * x + kz * z) / max(1.0 + c, 1e-9)
+    cx, cy, cz = ky * z - kz * y, kz * x - kx * z, kx * y - ky * x
+    return c * x + cx + kx * s, c * y + cy, c * z + cz + kz * s
+
+
+@njit(cache=True)
+def _unit(x, y, z):
+    n = math.sqrt(x * x + y * y + z * z)
+    if n < 1e-12:
+        return 0.0, 0.0, 0.0
+    return x / n, y / n, z / n
+
+
+@njit(cache=True)
+def _floor_normal(st, o, ux, uy, uz):
+    """The flattest direction of the floor evidence (sign toward ``u``), or zeros when it is too
+    little, too narrow or not flat."""
+    w = st[o + T_W]
+    if w < MIN_FLOOR_POINTS:
+        return 0.0, 0.0, 0.0
+    m = st[o + T_W + 1:o + T_W + 4] / w
+    s = st[o + T_W + 4:o + T_W + 10] / w
+    c = np.empty((3, 3))
+    c[0, 0] = s[0] - m[0] * m[0]
+    c[0, 1] = c[1, 0] = s[1] - m[0] * m[1]
+    c[0, 2] = c[2, 0] = s[2] - m[0] * m[2]
+    c[1, 1] = s[3] - m[1] * m[1]
+    c[1, 2] = c[2, 1] = s[4] - m[1] * m[2]
+    c[2, 2] = s[5] - m[2] * m[2]
+    lam, vec = np.linalg.eigh(c)
+    if lam[1] < MIN_FLOOR_SPREAD * MIN_FLOOR_SPREAD or lam[0] > MAX_FLATNESS * lam[1]:
+        return 0.0, 0.0, 0.0
+    nx, ny, nz = vec[0, 0], vec[1, 0], vec[2, 0]
+    if nx * ux + ny * uy + nz * uz < 0.0:
+        nx, ny, nz = -nx, -ny, -nz
+    return nx, ny, nz
+
+
+@njit(cache=True)
+def update(st, o, t, soles, sole_ok, have_soles, body, standing):
+    """One frame of evidence, then the applied up vector moved toward the newest estimate.
+
+    ``soles (4, 3)``: the absolute camera-frame heel and toe points (left heel, left toe, right heel,
+    right toe), ``sole_ok (4,)`` which of them were seen, ``have_soles`` whether they are absolute
+    (the root was fitted); ``body (3,)``: the hips-above-ankles direction, ``standing`` whether it
+    counts this frame. A given up vector (``SRC_GIVEN``) is never changed."""
+    if st[o + T_SOURCE] == SRC_GIVEN:
+        return
+    dt = t - st[o + T_T_LAST] if st[o + T_HAVE] > 0.0 else 0.0
+    st[o + T_T_LAST] = t
+    keep = math.exp(-max(dt, 0.0) / MEMORY_S)
+    for j in range(T_W, T_W + 14):          # floor and body evidence
+        st[o + j] *= keep
+    ux, uy, uz = st[o + T_UP], st[o + T_UP + 1], st[o + T_UP + 2]
+    # --- the floor: still, low sole points.
+    k = int(st[o + T_RING_K])
+    row = o + T_RING + (k % RING) * _RING_ROW
+    st[row] = t
+    for j in range(4):
+        st[row + 1 + 4 * j + 3] = 1.0 if (have_soles and sole_ok[j]) else 0.0
+        for c in range(3):
+            st[row + 1 + 4 * j + c] = soles[j, c]
+    st[o + T_RING_K] = k + 1
+    if have_soles:
+        # The floor's height along up: from the evidence if any, else the lowest sole point now.
+        fx, fy, fz = _floor_normal(st, o, ux, uy, uz)
+        have_floor = fx != 0.0 or fy != 0.0 or fz != 0.0
+        if have_floor:
+            w = st[o + T_W]
+            floor_h = (fx * st[o + T_W + 1] + fy * st[o + T_W + 2] + fz * st[o + T_W + 3]) / w
+            hx, hy, hz = fx, fy, fz
+        else:
+            floor_h = math.inf
+            hx, hy, hz = ux, uy, uz
+            for j in range(4):
+                if sole_ok[j]:
+                    floor_h = min(floor_h, hx * soles[j, 0] + hy * soles[j, 1] + hz * soles[j, 2])
+        # The oldest ring frame within the stillness span.
+        best = -1
+        for back in range(1, min(k, RING - 1) + 1):
+            r = o + T_RING + ((k - back) % RING) * _RING_ROW
+            if t - st[r] >= STILL_SPAN:
+                best = r
+                break
+        if best >= 0 and floor_h < math.inf:
+            span = t - st[best]
+            for j in range(4):
+                if not sole_ok[j] or st[best + 1 + 4 * j + 3] == 0.0:
+                    continue
+                dx = soles[j, 0] - st[best + 1 + 4 * j]
+                dy = soles[j, 1] - st[best + 1 + 4 * j + 1]
+                dz = soles[j, 2] - st[best + 1 + 4 * j + 2]
+                if math.sqrt(dx * dx + dy * dy + dz * dz) > STILL_SPEED * span:
+                    continue
+                h = hx * soles[j, 0] + hy * soles[j, 1] + hz * soles[j, 2] - floor_h
+                if h > LOW_BAND:
+                    continue
+                px, py, pz = soles[j, 0], soles[j, 1], soles[j, 2]
+                st[o + T_W] += 1.0
+                st[o + T_W + 1] += px
+                st[o + T_W + 2] += py
+                st[o + T_W + 3] += pz
+                st[o + T_W + 4] += px * px
+                st[o + T_W + 5] += px * py
+                st[o + T_W + 6] += px * pz
+                st[o + T_W + 7] += py * py
+                st[o + T_W + 8] += py * pz
+                st[o + T_W + 9] += pz * pz
+    # --- the body's vertical.
+    if standing:
+        st[o + T_BODY] += 1.0
+        st[o + T_BODY + 1] += body[0]
+        st[o + T_BODY + 2] += body[1]
+        st[o + T_BODY + 3] += body[2]
+    # --- the estimate: the floor if it has enough, else the body, else none.
+    ref = (ux, uy, uz) if st[o + T_HAVE] > 0.0 else (0.0, -1.0, 0.0)
+    ex, ey, ez = _floor_normal(st, o, ref[0], ref[1], ref[2])
+    src = SRC_FLOOR
+    if ex == 0.0 and ey == 0.0 and ez == 0.0:
+        src = SRC_NONE
+        if st[o + T_BODY] >= MIN_BODY_FRAMES:
+            ex, ey, ez = _unit(st[o + T_BODY + 1], st[o + T_BODY + 2], st[o + T_BODY + 3])
+            src = SRC_BODY
+    if src == SRC_NONE:
+        if st[o + T_HAVE] == 0.0:
+            st[o + T_HAVE] = 1.0       # level until there is evidence
+            st[o + T_T_EST] = -1.0
+        return
+    if st[o + T_SOURCE] != src:        # a new witness: the fast window starts again
+        st[o + T_T_EST] = t
+    st[o + T_SOURCE] = src
+    if st[o + T_HAVE] == 0.0:          # the first frame: nothing to jump from
+        st[o + T_UP], st[o + T_UP + 1], st[o + T_UP + 2] = ex, ey, ez
+        st[o + T_HAVE] = 1.0
+        return
+    # Turn toward the estimate by at most the rate allowed.
+    rate = FAST_DEG_S if t - st[o + T_T_EST] <= FAST_S else SLOW_DEG_S
+    most = math.radians(rate) * max(dt, 0.0)
+    cosang = min(1.0, max(-1.0, ux * ex + uy * ey + uz * ez))
+    ang = math.acos(cosang)
+    if ang <= most or ang < 1e-9:
+        nx, ny, nz = ex, ey, ez
+    else:
+        f = most / ang     # slerp by the fraction f of the way
+        s = math.sin(ang)
+        a, b = math.sin((1.0 - f) * ang) / s, math.sin(f * ang) / s
+        nx, ny, nz = _unit(a * ux + b * ex, a * uy + b * ey, a * uz + b * ez)
+    st[o + T_UP], st[o + T_UP + 1], st[o + T_UP + 2] = nx, ny, nz

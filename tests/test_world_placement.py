@@ -1,0 +1,198 @@
+"""The avatar in the world (issue 17): the camera's tilt taken out of the pose, the hips moving over the
+floor in metres. Ground truth: CMU 01_01 (a walk across the room, 3.7 m toward the camera) and the
+mocapbank clip (in place, crouching) seen through a pinhole camera 1 m high, pitched down 0°, 20°
+and 35°, with MediaPipe-level noise (tests/world_eval.py). The bars are the issue's: whole-body lean
+median ≤ 4°, root horizontal median ≤ 3 cm after the first frame's offset, drift ≤ 5 cm."""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from posebridge.core import landmarks as L
+from posebridge.core import tilt
+from posebridge.core.landmarks import LandmarkFrame
+from posebridge.core.skeleton import default_skeleton
+from posebridge.core.solver import Solver, SolverConfig
+from posebridge.protocols.vrm import load_avatar
+from solver_eval import FIXTURES
+from world_eval import Camera, measure, observe, scene, solve, summary
+
+CLIPS = ("cmu_01_01", "mocapbank")
+MODES = {"live": (SolverConfig(), True), "offline": (SolverConfig(smoothing="offline"), False)}
+
+
+@pytest.fixture(scope="module")
+def skel():
+    return load_avatar(FIXTURES / "avatars" / "addon_debug_robot_vrm1.vrm").skeleton
+
+
+def _run(skel, clip, pitch, cfg, live, seed=0, **cam):
+    sc = scene(clip)
+    seen = observe(sc, Camera(pitch_deg=pitch, **cam), seed=seed)
+    local, hips, tilts = solve(skel, sc, seen, cfg, live)
+    return summary(measure(skel, sc, seen, local, hips, tilts)), hips, tilts
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("pitch", [0.0, 20.0, 35.0])
+@pytest.mark.parametrize("clip", CLIPS)
+def test_lean_and_root(skel, clip, pitch, mode):
+    cfg, live = MODES[mode]
+    s, _, tilts = _run(skel, clip, pitch, cfg, live)
+    today, _, _ = _run(skel, clip, pitch, SolverConfig(root_motion=False, smoothing=cfg.smoothing), False)
+    assert s["up.med"] <= 4.0, s
+    assert s["root.med"] <= 0.03 and s["drift"] <= 0.05, s
+    assert tilts[-1]["source"] == "floor"
+    if pitch == 0.0:
+        # A level camera: within a degree of today's (which knows it is level). The estimate sees
+        # the floor the soles show, and in this marker model CMU's left toe stands 0.8 cm higher
+        # than its right (a floor 1.2–1.9° off the mocap's vertical: the tilt left over, 1.8°).
+        assert s["up.med"] <= today["up.med"] + 1.0, (s, today)
+    else:
+        # The check can fail: today's solve leans by the camera's pitch.
+        assert today["up.med"] >= pitch - 3.0, today
+    # Today, every frame's hips are at the avatar's rest x, z.
+    assert today["root.med"] > 0.1 or clip == "mocapbank"
+
+
+def test_tilt_never_jumps_and_converges_live(skel):
+    """Live, the applied tilt starts at the first estimate (the body's vertical: CMU 01_01 starts
+    with a jump, leaning) and turns at most 30°/s, reaching the floor's within 4 s and staying."""
+    sc = scene("cmu_01_01")
+    seen = observe(sc, Camera(pitch_deg=35.0))
+    _, _, tilts = solve(skel, sc, seen, SolverConfig(), True)
+    up = np.stack([tilt.up_from_pitch_roll(d["pitch_deg"], d["roll_deg"]) for d in tilts])
+    step = np.degrees(np.arccos(np.clip(np.sum(up[1:] * up[:-1], -1), -1, 1)))
+    dt = np.diff(sc.t)
+    assert np.all(step <= 30.0 * dt + 0.02), step.max()
+    err = np.degrees(np.arccos(np.clip(up @ seen.up, -1, 1)))
+    assert np.all(err <= 10.0), err.max()      # from the first frame (not the level camera, 35° off)
+    assert np.all(err[sc.t >= 4.0] <= 4.0), err[sc.t >= 4.0].max()
+
+
+def test_given_pitch_is_used_as_is(skel):
+    s, _, tilts = _run(skel, "cmu_01_01", 20.0, SolverConfig(camera_pitch_deg=20.0), True)
+    assert {d["source"] for d in tilts} == {"given"} and tilts[-1]["pitch_deg"] == 20.0
+    assert s["tilt.med"] < 1e-6 and s["up.med"] <= 4.0
+    wrong, _, _ = _run(skel, "cmu_01_01", 20.0, SolverConfig(camera_pitch_deg=0.0), True)
+    assert wrong["up.med"] >= 17.0
+
+
+def test_a_wrong_field_of_view_grows_the_errors_smoothly(skel):
+    """The camera is 60°; the solver told 40–80°: nothing breaks, the root's error grows with the
+    mistake and stays finite and small next to the walk (3.7 m)."""
+    root, up = {}, {}
+    for fov in (40.0, 50.0, 55.0, 60.0, 65.0, 70.0, 80.0):
+        s, hips, _ = _run(skel, "cmu_01_01", 20.0, SolverConfig(camera_fov_deg=fov, smoothing="offline"), False)
+        assert np.isfinite(hips).all()
+        root[fov], up[fov] = s["root.med"], s["up.med"]
+    assert root[60.0] <= 0.03
+    assert root[55.0] < root[50.0] < root[40.0] and root[65.0] < root[70.0] < root[80.0], root
+    assert root[60.0] < min(root[55.0], root[65.0])
+    assert max(root.values()) < 1.0 and max(up.values()) < 10.0, (root, up)
+
+
+def test_a_person_who_never_stands_still_falls_back_to_the_body(skel):
+    """The whole walk drifting sideways at 0.5 m/s (a treadmill turned across the view): no sole is
+    ever still, the tilt comes from the body's vertical, and says so."""
+    sc = scene("cmu_01_01")
+    drift = np.zeros_like(sc.hips)
+    drift[:, 0] = 0.5 * sc.t
+    moving = dataclasses.replace(sc, points=sc.points + drift[:, None], hips=sc.hips + drift,
+                                 contact=np.zeros_like(sc.contact))
+    seen = observe(moving, Camera(pitch_deg=20.0))
+    for cfg, live in MODES.values():
+        local, hips, tilts = solve(skel, moving, seen, cfg, live)
+        s = summary(measure(skel, moving, seen, local, hips, tilts))
+        assert tilts[-1]["source"] == "body", tilts[-1]
+        assert s["up.med"] <= 7.0 and s["root.med"] <= 0.05, s
+
+
+def test_a_clip_starting_with_the_feet_out_of_view(skel):
+    """The first 2 s: knees down out of the frame (MediaPipe: low visibility, points extrapolated
+    past the image's edge). Nothing breaks, the hips still move, and once the feet are in view the
+    tilt comes from the floor."""
+    sc = scene("cmu_01_01")
+    seen = observe(sc, Camera(pitch_deg=20.0))
+    early = sc.t < 2.0
+    legs = [L.LEFT_KNEE, L.RIGHT_KNEE, L.LEFT_ANKLE, L.RIGHT_ANKLE, L.LEFT_HEEL, L.RIGHT_HEEL,
+            L.LEFT_FOOT_INDEX, L.RIGHT_FOOT_INDEX]
+    seen.world[np.ix_(early, legs, [3, 4])] = 0.05
+    seen.image[np.ix_(early, legs, [1])] = np.maximum(seen.image[np.ix_(early, legs, [1])], 1.02)
+    for cfg, live in MODES.values():
+        local, hips, tilts = solve(skel, sc, seen, cfg, live)
+        assert np.isfinite(local).all() and np.isfinite(hips).all()
+        s = summary(measure(skel, sc, seen, local, hips, tilts))
+        assert tilts[-1]["source"] == "floor" and s["tilt.end"] <= 3.0, (tilts[-1], s)
+        assert s["root.med"] <= 0.05 and s["up.med"] <= 5.0, s
+    # Live, no estimate until the legs are seen: level, then a turn at the fast rate, never a jump.
+    assert tilts[0]["source"] in ("none", "floor") or not live
+
+
+def test_no_root_motion_is_todays_solve():
+    """``root_motion=False``: the numbers of a solve without image rows, frame for frame (the hips
+    at the rest x, z), whatever the image says."""
+    skel = default_skeleton()
+    sc = scene("mocapbank")
+    seen = observe(sc, Camera(pitch_deg=20.0))
+    a = Solver(skel, SolverConfig(root_motion=False)).solve_rows(sc.t, seen.world, None, seen.image)
+    b = Solver(skel, SolverConfig()).solve_rows(sc.t, seen.world)
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    assert np.all(a[1][:, [0, 2]] == skel.rest[0][[0, 2]])
+
+
+def test_absolute_root_and_mirror():
+    """``root="absolute"``: the hips at the camera-relative place (the camera 2.5 m in front of the
+    walk's end: the first frame 6.2 m away, in front of the avatar being −Z); mirrored, x flips."""
+    skel = default_skeleton()
+    sc = scene("cmu_01_01")
+    seen = observe(sc, Camera(pitch_deg=20.0))
+    _, hips, _ = solve(skel, sc, seen, SolverConfig(root="absolute", smoothing="offline"), False)
+    from world_eval import person_leg
+    from posebridge.core.solver import F_LEG_CHAIN
+    scale = Solver(skel, SolverConfig())._rig.rf[F_LEG_CHAIN] / person_leg(sc)
+    centre_z = np.max(sc.hips[:, 2]) + 2.5
+    assert np.median(np.abs(hips[:, 2] / scale - (sc.hips[:, 2] - centre_z))) <= 0.05
+    _, a, _ = solve(skel, sc, seen, SolverConfig(smoothing="offline"), False)
+    _, m, _ = solve(skel, sc, seen, SolverConfig(smoothing="offline", mirror=True), False)
+    assert np.abs(a[:, 0]).max() > 0.03
+    assert np.allclose(m[:, 0], -a[:, 0], atol=0.01) and np.allclose(m[:, 2], a[:, 2], atol=0.01)
+
+
+def test_live_one_frame_at_a_time_equals_the_batch():
+    skel = default_skeleton()
+    sc = scene("mocapbank")
+    seen = observe(sc, Camera(pitch_deg=35.0))
+    cfg = SolverConfig(smoothing_lag=2)
+    s = Solver(skel, cfg)
+    poses = [p for f in seen.frames(sc.t) if (p := s.solve(f)) is not None] + s.flush()
+    local, hips, _ = Solver(skel, cfg).solve_rows(sc.t, seen.world, None, seen.image)
+    assert np.abs(np.stack([p.hips_position for p in poses]) - hips).max() < 1e-12
+    assert np.abs(np.stack([p.rotations for p in poses]) - local).max() < 1e-12
+
+
+def test_recalibrate_re_estimates_without_a_jump():
+    skel = default_skeleton()
+    sc = scene("mocapbank")
+    seen = observe(sc, Camera(pitch_deg=20.0))
+    s = Solver(skel, SolverConfig())
+    frames = seen.frames(sc.t)
+    for f in frames[:200]:
+        s.solve(f)
+    before = s.tilt
+    s.recalibrate()
+    assert s.tilt["pitch_deg"] == before["pitch_deg"]
+    for f in frames[200:]:
+        s.solve(f)
+    assert s.tilt["source"] == "floor" and abs(s.tilt["pitch_deg"] - 20.0) <= 3.0
+
+
+def test_bad_camera_settings_are_refused():
+    for kw in ({"camera_fov_deg": 0.0}, {"camera_fov_deg": float("nan")}, {"camera_aspect": -1.0},
+               {"camera_pitch_deg": 95.0}, {"root": "sideways"}):
+        with pytest.raises(ValueError):
+            SolverConfig(**kw)
+    with pytest.raises(ValueError):
+        Solver(default_skeleton()).solve(LandmarkFrame(0.0, np.zeros((33, 5)), np.zeros((5, 3))))
