@@ -191,6 +191,11 @@ def make_recorders(paths: list[str], *, skeleton: Skeleton, avatar, avatar_label
                     raise RecorderError(f"cannot record {p}: a baked .vrm needs --avatar FILE.vrm "
                                         f"(or the bundled mannequin, which this install lacks)")
                 bake = _writer("posebridge.protocols.vrm_bake", "write_baked_vrm", p)
+                from posebridge.protocols.vrm_bake import check_bakeable
+                try:
+                    check_bakeable(avatar)   # now, not at stop: a refused avatar must not cost a session
+                except FormatError as exc:
+                    raise RecorderError(f"cannot record {p}: {exc}") from None
                 made[p] = AnimationRecorder(p, lambda path, poses, w=bake: w(path, avatar, poses))
     except RecorderError:
         for r in made.values():

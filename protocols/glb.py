@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from posebridge.protocols import FormatError
+from posebridge.protocols.limits import MAX_GLB, read_bytes
 
 MAGIC = 0x46546C67  # "glTF"
 CHUNK_JSON = 0x4E4F534A
@@ -74,12 +75,17 @@ def parse_glb(data: bytes, name: str = "file") -> Glb:
     bin_chunk = b""
     while off + 8 <= length:
         clen, ctype = struct.unpack_from("<II", data, off)
+        if off + 8 + clen > length:   # a chunk's size is checked against the file before it is used
+            raise FormatError(f"{name}: truncated GLB (a chunk of {clen} bytes at byte {off} runs past "
+                              f"the {length}-byte file)")
         chunk = data[off + 8: off + 8 + clen]
         if ctype == CHUNK_JSON:
             try:
                 js = json.loads(chunk.decode("utf-8"))
             except (UnicodeDecodeError, json.JSONDecodeError):
                 raise FormatError(f"{name}: the GLB's JSON chunk is not valid JSON") from None
+            except RecursionError:
+                raise FormatError(f"{name}: the GLB's JSON chunk is not valid JSON (nested too deeply)") from None
         elif ctype == CHUNK_BIN and not bin_chunk:
             bin_chunk = bytes(chunk)
         off += 8 + clen
@@ -89,11 +95,47 @@ def parse_glb(data: bytes, name: str = "file") -> Glb:
 
 
 def read_glb(path: str | os.PathLike) -> Glb:
-    try:
-        data = Path(path).read_bytes()
-    except OSError as exc:
-        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
-    return parse_glb(data, str(path))
+    """A GLB file (a regular file of at most ``limits.MAX_GLB`` bytes)."""
+    return parse_glb(read_bytes(path, MAX_GLB, "GLB/VRM file"), str(path))
+
+
+def check_layout(glb: Glb, name: str = "file") -> None:
+    """FormatError (one line) unless buffer 0 fits the BIN chunk, every buffer view fits its buffer
+    and every accessor fits its view: what reading or extending the buffer relies on."""
+    gl = glb.json
+    buffers, views, accessors = gl.get("buffers", []), gl.get("bufferViews", []), gl.get("accessors", [])
+    if not all(isinstance(x, list) for x in (buffers, views, accessors)):
+        raise FormatError(f"{name}: malformed glTF (buffers, bufferViews and accessors must be lists)")
+    sizes = []
+    for i, b in enumerate(buffers):
+        size = b.get("byteLength") if isinstance(b, dict) else None
+        if not isinstance(size, int) or size < 0:
+            raise FormatError(f"{name}: buffer {i} has no valid byteLength")
+        if i == 0 and "uri" not in b and size > len(glb.bin):
+            raise FormatError(f"{name}: truncated buffer: buffer 0 declares {size} bytes, the BIN chunk "
+                              f"holds {len(glb.bin)}")
+        sizes.append(size)
+    for i, v in enumerate(views):
+        ok = isinstance(v, dict) and isinstance(v.get("buffer"), int) and 0 <= v["buffer"] < len(sizes)
+        off, length = (v.get("byteOffset", 0), v.get("byteLength")) if ok else (None, None)
+        if not (ok and isinstance(off, int) and isinstance(length, int) and off >= 0 and length >= 0
+                and off + length <= sizes[v["buffer"]]):
+            raise FormatError(f"{name}: buffer view {i} lies outside its buffer")
+    for i, a in enumerate(accessors):
+        if not isinstance(a, dict):
+            raise FormatError(f"{name}: accessor {i} is not an object")
+        if "bufferView" not in a:
+            continue
+        dtype = COMPONENT.get(a.get("componentType"))
+        width, count, vi = WIDTH.get(a.get("type")), a.get("count"), a.get("bufferView")
+        off = a.get("byteOffset", 0)
+        if dtype is None or width is None or not isinstance(count, int) or count < 1 \
+                or not isinstance(vi, int) or not 0 <= vi < len(views) or not isinstance(off, int) or off < 0:
+            raise FormatError(f"{name}: accessor {i} is malformed")
+        item = np.dtype(dtype).itemsize * width
+        stride = views[vi].get("byteStride") or item
+        if not isinstance(stride, int) or stride < item or off + stride * (count - 1) + item > views[vi]["byteLength"]:
+            raise FormatError(f"{name}: accessor {i} reads past its buffer view")
 
 
 def write_atomic(path: str | os.PathLike, data: bytes) -> None:

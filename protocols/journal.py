@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import IO, Iterator
 
 from posebridge.protocols import FormatError
+from posebridge.protocols.limits import MAX_LINE, LineTooLong, open_regular, read_line
 
 
 def json_line(obj: dict) -> str:
@@ -41,7 +42,7 @@ class JournalEnd:
 def _object(line: bytes) -> dict | None:
     try:
         obj = json.loads(line)
-    except (ValueError, UnicodeDecodeError):
+    except (ValueError, UnicodeDecodeError, RecursionError):
         return None
     return obj if isinstance(obj, dict) else None
 
@@ -56,6 +57,8 @@ def _lines_backwards(fh, start: int, end: int, chunk: int = 1 << 16) -> Iterator
         fh.seek(pos)
         parts = (fh.read(n) + rest).split(b"\n")
         rest = parts[0]
+        if len(rest) > MAX_LINE:
+            raise LineTooLong(f"a line longer than {MAX_LINE} characters")
         yield from reversed(parts[1:])
     yield rest
 
@@ -65,12 +68,12 @@ def read_journal_end(path: str | os.PathLike) -> JournalEnd:
 
     Raises FormatError (one line) when the file cannot be read or line 1 is not a JSON object.
     """
-    try:
-        fh = open(path, "rb")
-    except OSError as exc:
-        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
+    fh = open_regular(path, "rb", what="journal")
     with fh:
-        first = fh.readline()
+        try:
+            first = read_line(fh)
+        except LineTooLong:
+            raise FormatError(f"{path}:1: not a journal: the header is longer than {MAX_LINE} characters") from None
         header = _object(first.removeprefix(codecs.BOM_UTF8))
         if header is None:
             raise FormatError(f"{path}:1: not a journal: the header is not a JSON object")
@@ -78,18 +81,24 @@ def read_journal_end(path: str | os.PathLike) -> JournalEnd:
         keep, needs_newline, last = size, not first.endswith(b"\n"), None
         if len(first) < size:
             lines = _lines_backwards(fh, len(first), size)
-            tail = next(lines)
+            try:
+                tail = next(lines)
+            except LineTooLong as exc:
+                raise FormatError(f"{path}: cannot append: its end is {exc}") from None
             if tail.strip():
                 last = _object(tail)
                 if last is None:
                     keep -= len(tail)
                 else:
                     needs_newline = True
-            for line in lines:
-                if last is not None:
-                    break
-                if line.strip():
-                    last = _object(line)
+            try:
+                for line in lines:
+                    if last is not None:
+                        break
+                    if line.strip():
+                        last = _object(line)
+            except LineTooLong as exc:
+                raise FormatError(f"{path}: cannot append: it holds {exc}") from None
     return JournalEnd(header, last, keep, needs_newline)
 
 

@@ -20,6 +20,7 @@ import orjson
 from posebridge.core.landmarks import COUNT, LandmarkFrame, as_rows
 from posebridge.protocols import FormatError
 from posebridge.protocols.journal import JsonlJournal
+from posebridge.protocols.limits import MAX_FILE, MAX_LINE, LineTooLong, open_regular, read_bytes, read_line
 
 FORMAT = "posebridge.landmarks"
 VERSION = 1
@@ -88,11 +89,24 @@ def _parse_frame(obj, line_no: int) -> LandmarkFrame:
     return LandmarkFrame(t, w, im)
 
 
+_TOO_LONG = f"a line longer than {MAX_LINE} characters"
+
+
+def _loads(line: str):
+    """``json.loads`` of a frame line; nesting past the parser's depth is a bad line (ValueError)."""
+    try:
+        return json.loads(line)
+    except RecursionError:
+        raise ValueError("nested too deeply") from None
+
+
 def _parse_header(line: str, path) -> LandmarkHeader:
     try:
         head = json.loads(line)
     except json.JSONDecodeError as exc:
         raise FormatError(f"{path}:1: not a landmark file: the header is not JSON ({exc.msg})") from None
+    except RecursionError:
+        raise FormatError(f"{path}:1: not a landmark file: the header is not JSON (nested too deeply)") from None
     if not isinstance(head, dict) or head.get("format") != FORMAT:
         raise FormatError(f"{path}:1: not a landmark file: header lacks \"format\": \"{FORMAT}\"")
     if head.get("version") != VERSION:
@@ -116,15 +130,15 @@ def iter_landmark_file(path: str | os.PathLike, report: ReadReport | None = None
     """
     report = report if report is not None else ReadReport()
     p = Path(path)
+    fh = open_regular(p, "r", what="landmark file", encoding="utf-8-sig")
     try:
-        fh = open(p, "r", encoding="utf-8-sig")
-    except OSError as exc:
-        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
-    try:
-        first = fh.readline()
+        first = read_line(fh)
     except UnicodeDecodeError:
         fh.close()
         raise FormatError(f"{path}:1: not a landmark file: not UTF-8 text") from None
+    except LineTooLong:
+        fh.close()
+        raise FormatError(f"{path}:1: not a landmark file: the header is longer than {MAX_LINE} characters") from None
     if not first.strip():
         fh.close()
         raise FormatError(f"{path}: empty file, expected a landmark file header")
@@ -136,17 +150,21 @@ def iter_landmark_file(path: str | os.PathLike, report: ReadReport | None = None
             line_no = 1
             while True:
                 try:
-                    line = fh.readline()
+                    line = read_line(fh)
                 except UnicodeDecodeError:
                     report.skipped.append((line_no + 1, "not UTF-8 text; rest of file ignored"))
                     return
+                except LineTooLong:
+                    line_no += 1
+                    report.skipped.append((line_no, _TOO_LONG))
+                    continue
                 if not line:
                     return
                 line_no += 1
                 if not line.strip():
                     continue
                 try:
-                    frame = _parse_frame(json.loads(line), line_no)
+                    frame = _parse_frame(_loads(line), line_no)
                 except json.JSONDecodeError as exc:
                     if not line.endswith("\n") and fh.read(1) == "":
                         report.truncated_tail = True
@@ -241,78 +259,137 @@ def _needs_line_reader(data: bytes, start: int) -> bool:
     return False
 
 
+#: The bulk reader takes the file this much at a time (whole lines), so memory follows the frames
+#: kept, not the file's size.
+_BLOCK = 8 << 20
+
+
+class _UseLineReader(Exception):
+    """The file needs the per-line reader's treatment (see ``_needs_line_reader``)."""
+
+
 def read_landmark_arrays(path: str | os.PathLike, report: ReadReport | None = None, *, keep_image: bool = True
                          ) -> tuple[LandmarkHeader, LandmarkArrays]:
     """A whole landmark file as arrays: the frames, values, skipped lines and truncated tail that
-    ``iter_landmark_file`` gives, read in bulk. Raises FormatError for a bad header."""
+    ``iter_landmark_file`` gives, read in blocks of whole lines. Raises FormatError for a bad
+    header or a file that is not a regular file."""
     report = report if report is not None else ReadReport()
-    try:
-        data = Path(path).read_bytes()
-    except OSError as exc:
-        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
-    start = len(codecs.BOM_UTF8) if data.startswith(codecs.BOM_UTF8) else 0
-    if _needs_line_reader(data, start):
-        header, frames = read_landmark_file_by_lines(path, report)
-        return header, LandmarkArrays.from_frames(frames)
-    nl = data.find(b"\n", start)
-    body = len(data) if nl < 0 else nl + 1
-    first = data[start:body].decode("utf-8")
-    if not first.strip():
-        raise FormatError(f"{path}: empty file, expected a landmark file header")
-    header = _parse_header(first, path)
-
-    lines = data[body:].split(b"\n")
-    if not lines[-1]:
-        lines.pop()                              # the file ends with a newline (or holds only the header)
-    n = len(lines)
-    t, world = np.zeros(n), np.zeros((n, COUNT, 5))
-    image = np.zeros((n if keep_image else 1, COUNT, 5))
-    tracked, has_image, ok = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
-
-    skipped: list[tuple[int, str]] = []
-    for k, raw in enumerate(lines):
-        frame = _fast_frame(raw)
-        if frame is None:
-            # The per-line reader's verdict, on the line as it reads it (with its newline).
-            line_no, has_newline = k + 2, k < n - 1 or data.endswith(b"\n")
-            line = (raw + b"\n" if has_newline else raw).decode("utf-8")
-            if not line.strip():
-                continue
+    with open_regular(path, "rb", what="landmark file") as fh:
+        try:
             try:
-                frame = _parse_frame(json.loads(line), line_no)
-            except json.JSONDecodeError as exc:
-                if not has_newline:
-                    report.truncated_tail = True
-                else:
-                    skipped.append((line_no, f"not JSON ({exc.msg})"))
-                continue
-            except (ValueError, TypeError) as exc:
-                skipped.append((line_no, str(exc)))
-                continue
-        ok[k], t[k] = True, frame.t
-        if frame.world is not None:
-            tracked[k], world[k] = True, frame.world
-        if frame.image is not None:
-            has_image[k] = True
-            if keep_image:
-                image[k] = frame.image
+                first = read_line(fh)
+            except LineTooLong:
+                raise FormatError(f"{path}:1: not a landmark file: the header is longer than {MAX_LINE} "
+                                  "characters") from None
+            start = len(codecs.BOM_UTF8) if first.startswith(codecs.BOM_UTF8) else 0
+            if _needs_line_reader(first, start):
+                raise _UseLineReader
+            text = first[start:].decode("utf-8")
+            if not text.strip():
+                raise FormatError(f"{path}: empty file, expected a landmark file header")
+            header = _parse_header(text, path)
+            return header, _read_frames_in_blocks(fh, report, keep_image)
+        except _UseLineReader:
+            pass
+        except OSError as exc:
+            raise FormatError(f"{path}: cannot read: {exc.strerror}") from None
+    header, frames = read_landmark_file_by_lines(path, report)
+    return header, LandmarkArrays.from_frames(frames)
 
+
+def _read_frames_in_blocks(fh, report: ReadReport, keep_image: bool) -> LandmarkArrays:
+    """The frames after the header line, ``_BLOCK`` bytes of whole lines at a time."""
+    ts, worlds, images, trackeds, has_images, oks = [], [], [], [], [], []
+    skipped: list[tuple[int, str]] = []
+    truncated = False
+    line_no = 1              # lines consumed so far (the header's is 1)
+    carry = b""              # the unfinished line at the end of the data so far
+    skipping = False         # inside a line longer than MAX_LINE: discarded up to its newline
+    while True:
+        block = fh.read(_BLOCK)
+        at_end = not block
+        if skipping:
+            nl = block.find(b"\n")
+            if nl < 0:
+                if at_end:
+                    break
+                continue
+            block, skipping, line_no = block[nl + 1:], False, line_no + 1
+            data = block
+        else:
+            data = carry + block
+        cut = len(data) if at_end else data.rfind(b"\n") + 1
+        part, carry = data[:cut], data[cut:]
+        if _needs_line_reader(part, 0):
+            raise _UseLineReader
+        lines = part.split(b"\n") if part else []
+        ends_with_newline = part.endswith(b"\n")
+        if ends_with_newline:
+            lines.pop()
+        n = len(lines)
+        t, world = np.zeros(n), np.zeros((n, COUNT, 5))
+        image = np.zeros((n if keep_image else 1, COUNT, 5))
+        tracked, has_image, ok = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
+        for k, raw in enumerate(lines):
+            no = line_no + 1 + k
+            if len(raw) > MAX_LINE:
+                skipped.append((no, _TOO_LONG))
+                continue
+            frame = _fast_frame(raw)
+            if frame is None:
+                # The per-line reader's verdict, on the line as it reads it (with its newline).
+                has_newline = k < n - 1 or ends_with_newline
+                line = (raw + b"\n" if has_newline else raw).decode("utf-8")
+                if not line.strip():
+                    continue
+                try:
+                    frame = _parse_frame(_loads(line), no)
+                except json.JSONDecodeError as exc:
+                    if not has_newline:
+                        truncated = True
+                    else:
+                        skipped.append((no, f"not JSON ({exc.msg})"))
+                    continue
+                except (ValueError, TypeError) as exc:
+                    skipped.append((no, str(exc)))
+                    continue
+            ok[k], t[k] = True, frame.t
+            if frame.world is not None:
+                tracked[k], world[k] = True, frame.world
+            if frame.image is not None:
+                has_image[k] = True
+                if keep_image:
+                    image[k] = frame.image
+        line_no += n
+        if len(carry) > MAX_LINE:
+            skipped.append((line_no + 1, _TOO_LONG))
+            carry, skipping = b"", True
+        keep = np.flatnonzero(ok)
+        ts.append(t[keep]), worlds.append(world[keep]), trackeds.append(tracked[keep])
+        has_images.append(has_image[keep]), oks.append(line_no + 1 - n + keep)   # file line numbers
+        if keep_image:
+            images.append(image[keep])
+        if at_end:
+            break
+    report.truncated_tail = report.truncated_tail or truncated
+    if not ts:
+        return LandmarkArrays.from_frames([])
+    t, world = np.concatenate(ts), np.concatenate(worlds)
+    tracked, has_image, rows = np.concatenate(trackeds), np.concatenate(has_images), np.concatenate(oks)
+    image = np.concatenate(images) if keep_image else None
+    del ts, worlds, images
     # A frame whose t is below an earlier kept frame's goes; kept frames never raise that bound,
     # so it is the running maximum over every parsed frame before it.
-    rows = np.flatnonzero(ok)
-    tt = t[rows]
-    before = np.concatenate(([-math.inf], np.maximum.accumulate(tt)[:-1])) if len(tt) else tt
-    back = tt < before
+    before = np.concatenate(([-math.inf], np.maximum.accumulate(t)[:-1])) if len(t) else t
+    back = t < before
     for j in np.flatnonzero(back).tolist():
-        skipped.append((int(rows[j]) + 2, f"'t' goes backwards ({float(tt[j])} after {float(before[j])})"))
+        skipped.append((int(rows[j]), f"'t' goes backwards ({float(t[j])} after {float(before[j])})"))
     report.skipped.extend(sorted(skipped))
-    if len(rows) < n or back.any():
-        keep = rows[~back]
+    if back.any():
+        keep = ~back
         t, world, tracked, has_image = t[keep], world[keep], tracked[keep], has_image[keep]
         image = image[keep] if keep_image else None
-    elif not keep_image:
-        image = None
-    return header, LandmarkArrays(t, world, tracked, image, has_image)
+    return LandmarkArrays(t, world, tracked, image, has_image)
 
 
 def read_landmark_file(path, report: ReadReport | None = None) -> tuple[LandmarkHeader, list[LandmarkFrame]]:
@@ -325,12 +402,14 @@ def read_mediapipe_json(path, fps: float, report: ReadReport | None = None
                         ) -> tuple[LandmarkHeader, list[LandmarkFrame]]:
     """MediaPipe/tfjs-style ``[frames][33][x, y, z(, visibility)]`` world landmarks (metres, y down)."""
     report = report if report is not None else ReadReport()
+    raw = read_bytes(path, MAX_FILE, "JSON landmark array")
     try:
-        data = json.loads(Path(path).read_text(encoding="utf-8-sig"))
-    except OSError as exc:
-        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
+        data = json.loads(raw.decode("utf-8-sig"))
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise FormatError(f"{path}: not JSON ({getattr(exc, 'msg', exc)})") from None
+    except RecursionError:
+        raise FormatError(f"{path}: not JSON (nested too deeply)") from None
+    del raw
     if not isinstance(data, list):
         raise FormatError(f"{path}: expected a JSON array of frames, each 33 rows of [x, y, z]")
     if not (fps and fps > 0):
@@ -349,11 +428,11 @@ def read_mediapipe_json(path, fps: float, report: ReadReport | None = None
 
 
 def _is_json_array(path: Path) -> bool:
-    try:
-        with open(path, "rb") as fh:
+    with open_regular(path, "rb", what="landmark file") as fh:
+        try:
             start = fh.read(64).lstrip()
-    except OSError as exc:
-        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
+        except OSError as exc:
+            raise FormatError(f"{path}: cannot read: {exc.strerror}") from None
     return start.startswith(b"[")
 
 

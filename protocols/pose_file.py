@@ -19,6 +19,7 @@ from posebridge.core.pose import Pose
 from posebridge.protocols import FormatError
 from posebridge.protocols.journal import JsonlJournal, json_line
 from posebridge.protocols.landmarks_file import ReadReport
+from posebridge.protocols.limits import LineTooLong, open_regular, read_line
 
 FORMAT = "posebridge.pose"
 VERSION = 1
@@ -130,33 +131,50 @@ def pose_from_json(obj) -> Pose:
 
 
 def read_pose_file(path, report: ReadReport | None = None) -> tuple[PoseHeader, list[Pose]]:
+    """A whole ``.pose.jsonl``, read line by line (bad lines skipped into ``report``; a crashed
+    writer's unterminated last line is ``report.truncated_tail``). FormatError for a bad header,
+    text that is not UTF-8, or a path that is not a regular file."""
     report = report if report is not None else ReadReport()
+    with open_regular(path, "r", what="pose file", encoding="utf-8-sig", newline="\n") as fh:
+        try:
+            return _read_pose_lines(fh, path, report)
+        except UnicodeDecodeError:
+            raise FormatError(f"{path}: not a pose file: not UTF-8 text") from None
+        except OSError as exc:
+            raise FormatError(f"{path}: cannot read: {exc.strerror}") from None
+
+
+def _read_pose_lines(fh, path, report: ReadReport) -> tuple[PoseHeader, list[Pose]]:
     try:
-        text = Path(path).read_text(encoding="utf-8-sig")
-    except OSError as exc:
-        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise FormatError(f"{path}: not a pose file: not UTF-8 text") from None
-    lines = text.split("\n")
-    try:
-        head = json.loads(lines[0])
-    except json.JSONDecodeError:
+        head = json.loads(read_line(fh))
+    except (json.JSONDecodeError, RecursionError, LineTooLong):
         raise FormatError(f"{path}:1: not a pose file: the header is not JSON") from None
     if not isinstance(head, dict) or head.get("format") != FORMAT:
         raise FormatError(f"{path}:1: not a pose file: header lacks \"format\": \"{FORMAT}\"")
     header = PoseHeader(bool(head.get("mirror", False)), str(head.get("avatar", "default")),
                         {k: v for k, v in head.items() if k not in ("format", "version", "space", "mirror", "avatar")})
     poses: list[Pose] = []
-    for n, line in enumerate(lines[1:], start=2):
+    n = 1
+    while True:
+        n += 1
+        try:
+            line = read_line(fh)
+        except LineTooLong as exc:
+            report.skipped.append((n, str(exc)))
+            continue
+        if not line:
+            break
         if not line.strip():
             continue
         try:
             poses.append(pose_from_json(json.loads(line)))
         except json.JSONDecodeError as exc:
-            if n == len(lines) and not text.endswith("\n"):
+            if not line.endswith("\n"):
                 report.truncated_tail = True
             else:
                 report.skipped.append((n, f"not JSON ({exc.msg})"))
+        except RecursionError:
+            report.skipped.append((n, "nested too deeply"))
         except (ValueError, TypeError) as exc:
             report.skipped.append((n, str(exc)))
     return header, poses

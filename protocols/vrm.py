@@ -17,7 +17,7 @@ from posebridge.core.bones import BY_NAME
 from posebridge.core.frames import vrm0_to_vrm1_position
 from posebridge.core.skeleton import Skeleton, build_skeleton
 from posebridge.protocols import FormatError
-from posebridge.protocols.glb import Glb, read_glb
+from posebridge.protocols.glb import Glb, check_layout, read_glb
 
 #: VRM 0.x thumb names → VRM 1.0 (the thumb shifts one joint).
 VRM0_TO_VRM1 = {
@@ -79,16 +79,22 @@ def node_transforms(gltf: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     for i, nd in enumerate(nodes):
         local[i], lrot[i] = _node_local(nd)
     world = np.full((n, 4, 4), np.nan)
-
-    def solve(i: int, depth: int = 0) -> np.ndarray:
-        if depth > n:
-            raise FormatError("node hierarchy has a cycle")
-        if np.isnan(world[i, 0, 0]):
-            world[i] = local[i] if parent[i] < 0 else solve(int(parent[i]), depth + 1) @ local[i]
-        return world[i]
-
+    done = np.zeros(n, dtype=bool)
+    # Walked without recursion (a chain thousands of nodes deep is legal glTF): each node's chain
+    # up to the first solved ancestor (or a root), then down it. Every node has at most one parent
+    # (checked above), so a chain longer than n nodes is a cycle.
     for i in range(n):
-        solve(i)
+        chain = []
+        j = i
+        while j >= 0 and not done[j]:
+            chain.append(j)
+            if len(chain) > n:
+                raise FormatError("node hierarchy has a cycle")
+            j = int(parent[j])
+        for k in reversed(chain):
+            p = int(parent[k])
+            world[k] = local[k] if p < 0 else world[p] @ local[k]
+            done[k] = True
     return world, lrot, parent
 
 
@@ -117,8 +123,10 @@ def load_avatar(path: str | os.PathLike) -> Avatar:
     """Load a .vrm file. Raises FormatError (one line) for anything unusable."""
     glb = read_glb(path)
     try:
+        check_layout(glb, str(path))
         version, bones = humanoid_bones(glb.json, str(path))
-        world, lrot, parent = node_transforms(glb.json)
+        with np.errstate(all="ignore"):   # a zero scale gives NaN: the skeleton check below refuses it
+            world, lrot, parent = node_transforms(glb.json)
     except FormatError as exc:
         msg = str(exc)
         raise FormatError(msg if msg.startswith(str(path)) else f"{path}: {msg}") from None

@@ -22,7 +22,7 @@ from posebridge.core import quat
 from posebridge.core.frames import vrm1_to_vrm0_position, vrm1_to_vrm0_rotation
 from posebridge.core.pose import Pose
 from posebridge.protocols import FormatError
-from posebridge.protocols.glb import BufferBuilder, write_atomic
+from posebridge.protocols.glb import BufferBuilder, check_layout, write_atomic
 from posebridge.protocols.vrm import Avatar
 from posebridge.protocols.vrma import add_animation, pose_tracks
 
@@ -37,6 +37,17 @@ def _trs(node: dict, local_rotation: np.ndarray) -> None:
     node["translation"] = [float(v) for v in m[:3, 3]]
     node["rotation"] = [float(v) for v in local_rotation]
     node["scale"] = [float(v) for v in np.linalg.norm(m[:3, :3], axis=0)]
+
+
+def check_bakeable(avatar: Avatar) -> None:
+    """FormatError (one line) unless motion can be baked into ``avatar``: its buffer 0 is the GLB's
+    own BIN chunk and every view and accessor lies inside it (checked before a session is
+    recorded, so a long recording is never lost at stop)."""
+    buffers = avatar.glb.json.get("buffers", [])
+    if buffers and isinstance(buffers[0], dict) and "uri" in buffers[0]:
+        raise FormatError(f"{avatar.path}: buffer 0 is an external file; only self-contained .vrm (GLB) "
+                          "files can be baked")
+    check_layout(avatar.glb, avatar.path)
 
 
 def bake(avatar: Avatar, poses: list[Pose], fps: float | None = None):
@@ -68,8 +79,7 @@ def bake(avatar: Avatar, poses: list[Pose], fps: float | None = None):
         _trs(gltf["nodes"][node], avatar.local_rotation[node])
 
     buffers = gltf.get("buffers", [])
-    if buffers and "uri" in buffers[0]:
-        raise FormatError(f"{avatar.path}: buffer 0 is an external file; only self-contained .vrm (GLB) files can be baked")
+    check_bakeable(avatar)
     buf = BufferBuilder(gltf, bytearray(avatar.glb.bin))
     add_animation(buf, tracks, {i: int(node) for i, node in enumerate(nodes_idx)}, raw,
                   int(nodes_idx[h]), hips, None, None, ANIMATION_NAME)
