@@ -12,6 +12,7 @@ flags take a list (a single string is accepted too)::
     smoothing = "live"          # or "off"; ``no-smoothing = true`` is the same as "off"
     smoothing-lag = 1
     smoothing-strength = 0.5
+    camera-fov = 60             # the camera's horizontal field of view, degrees
 
 A flag given on the command line overrides the file's value (for a repeatable flag the flags
 replace the file's list). Relative paths in the file (source, record, avatar) are taken relative
@@ -47,6 +48,10 @@ class RunSettings:
     smoothing: str = "live"             # core.solver.SMOOTHING_MODES; ``run`` takes live or off
     smoothing_lag: int = 0              # frames of fixed lag (live)
     smoothing_strength: float = 1.0     # scales the filter's process noise: lower = smoother, more lag
+    camera_fov: float = 60.0            # horizontal field of view (degrees): the camera model of root motion
+    camera_pitch: float | None = None   # degrees down; None: estimated from the person
+    root: str = "relative"              # core.solver.ROOT_MODES
+    no_root_motion: bool = False        # hips x, z at rest and no tilt estimate: the solve before issue 17
     loop: bool = False
     speed: float = 1.0
     fps: float | None = None
@@ -66,6 +71,7 @@ _TYPES: dict[str, tuple[type, ...]] = {
     "overwrite": (bool,), "append": (bool,),
     "avatar": (str,), "mirror": (bool,), "no_smoothing": (bool,),
     "smoothing": (str,), "smoothing_lag": (int,), "smoothing_strength": (int, float), "loop": (bool,), "speed": (int, float),
+    "camera_fov": (int, float), "camera_pitch": (int, float), "root": (str,), "no_root_motion": (bool,),
     "fps": (int, float), "duration": (int, float), "allow_remote": (bool,), "token": (str,),
     "allow_origin": (list,), "provider": (str,), "threads": (int,), "mode": (str,), "log_interval": (int, float),
 }

@@ -26,6 +26,7 @@ from typing import Iterator
 from posebridge.avatars import resolve
 from posebridge.errors import INTERRUPTED_EXIT, UserError, check_output
 from posebridge.progress import Progress
+from posebridge.solving import add_world_arguments, image_rows, world_config
 from posebridge.core.landmarks import LandmarkFrame
 from posebridge.protocols import FormatError
 from posebridge.core.pose import Pose
@@ -56,6 +57,7 @@ def add_convert_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--smoothing-strength", type=float, default=1.0, metavar="X",
                    help="lower = smoother, more lag (default 1.0)")
     p.add_argument("--no-grounding", action="store_true", help="keep the hips at rest height instead of on the feet")
+    add_world_arguments(p)
     p.add_argument("--fps", type=float, help="frame rate of a JSON landmark array or image folder; resampling rate for .vrma/.vrm")
     p.add_argument("--tolerance", type=float, metavar="DEG", help="keyframe reduction bound for .vrma/.vrm, degrees")
     p.add_argument("--mode", choices=("image", "video"), default="video", help="inference mode for video input")
@@ -80,7 +82,8 @@ def solver_config(args: argparse.Namespace) -> SolverConfig:
         raise UserError(f"--smoothing {mode!r}: choose {', '.join(SMOOTHING_MODES)}")
     try:
         return SolverConfig(mirror=args.mirror, smoothing=mode, smoothing_lag=args.smoothing_lag,
-                            smoothing_strength=args.smoothing_strength, grounding=not args.no_grounding)
+                            smoothing_strength=args.smoothing_strength, grounding=not args.no_grounding,
+                            **world_config(args))
     except ValueError as exc:
         raise UserError(str(exc)) from None
 
@@ -340,11 +343,11 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
             write_poses(out, poses, skel, avatar, header, args.fps, args.tolerance)
         return Converted(len(poses), None, "", _span(poses[0].t, poses[-1].t, len(poses)))
 
-    inferred, tracked = "", None
+    inferred, tracked, size = "", None, None
     if _suffix(inp, LANDMARK_INPUTS):
         # Read in bulk, as arrays; image rows are kept only where they are written back out.
         progress.stage("reading")
-        lheader, lm = load_landmark_arrays(inp, args.fps, report, keep_image=lm_out is not None)
+        lheader, lm = load_landmark_arrays(inp, args.fps, report, keep_image=lm_out is not None or cfg.root_motion)
         _warn(report, inp)
         if require_person and len(lm) and not lm.tracked.any():
             raise _no_person(inp, len(lm))
@@ -362,6 +365,7 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
                                                                True, require_person)
         lm_out = None
         lm = LandmarkArrays.from_frames(collected)
+        size = next((f.image_size for f in collected if f.image_size is not None), None)
     if not len(lm):
         raise UserError(f"{inp}: no usable frames")
 
@@ -380,7 +384,9 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
             solver = Solver(skel, cfg)
         else:
             solver.reset()       # a reused solver keeps the last clip's state otherwise (its outputs would differ)
-        local, hips, solved = solver.solve_rows(lm.t, lm.world, lm.tracked)
+        if size is not None:
+            solver.set_image_size(*size)
+        local, hips, solved = solver.solve_rows(lm.t, lm.world, lm.tracked, image_rows(lm))
         header = PoseHeader(mirror=args.mirror, avatar=avatar_label(args.avatar),
                             extra={"source": lheader.source} if lheader.source else {})
         progress.stage(f"writing {_frames(len(lm))}")

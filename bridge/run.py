@@ -26,7 +26,7 @@ from posebridge.avatars import DEFAULT_AVATAR, avatar_file, resolve
 from posebridge.errors import USER_ERROR_EXIT, UserError, check_output
 from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
 from posebridge.recorders import kind_of, make_recorders
-from posebridge.solving import build_solver
+from posebridge.solving import add_world_arguments, build_solver, camera_report, world_config
 from posebridge.telemetry import Telemetry
 from posebridge.core.solver import MAX_SMOOTHING_LAG, SolverConfig
 from posebridge.protocols import FormatError
@@ -61,6 +61,7 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     a("--smoothing-lag", type=int, metavar="N", help="live: N frames of fixed lag, smoother, N frames later "
                                                      f"(0–{MAX_SMOOTHING_LAG}, default 0)")
     a("--smoothing-strength", type=float, metavar="X", help="lower = smoother, more lag (default 1.0)")
+    add_world_arguments(parser, none_defaults=True)
     a("--loop", action="store_true", default=None, help="restart a video or landmark file at its end")
     a("--speed", type=float, metavar="X", help="replay speed of files (default 1.0)")
     a("--fps", type=float, help="camera/image rate, or the timing of a JSON landmark array")
@@ -130,7 +131,7 @@ def solver_config(s: cfgmod.RunSettings) -> SolverConfig:
         raise UserError(f"--smoothing {mode!r}: choose live or off")
     try:
         return SolverConfig(mirror=s.mirror, smoothing=mode, smoothing_lag=s.smoothing_lag,
-                            smoothing_strength=s.smoothing_strength)
+                            smoothing_strength=s.smoothing_strength, **world_config(s))
     except ValueError as exc:
         raise UserError(str(exc)) from None
 
@@ -294,8 +295,9 @@ def run_main(args: argparse.Namespace) -> int:
             # height must not float or sink).
             hello["hips_rest"] = skeleton.rest[skeleton.index["hips"]].tolist()
             hello["smoothing"] = smoothing_report(solver_cfg)
+            hello["camera"] = camera_report(solver)
             ws = _open_ws(s, ws_host, ws_port, hello,
-                          lambda: {**telemetry.snapshot(), **vmc_status()})
+                          lambda: {**telemetry.snapshot(), **vmc_status(), "camera": camera_report(solver)})
             outputs.append(FnOutput("ws", ws.publish))
             closers.append(ws.stop)
         # Recordings are opened (and existing files replaced) only once every output is up, so a

@@ -5,8 +5,11 @@ from __future__ import annotations
 import sys
 import threading
 
+import numpy as np
+
 from posebridge.core.skeleton import Skeleton
-from posebridge.core.solver import Solver, SolverConfig
+from posebridge.core.camera import DEFAULT_FOV_DEG
+from posebridge.core.solver import ROOT_MODES, Solver, SolverConfig
 
 #: Building a Solver from numba's cache takes well under this (seconds); past it, say why.
 NOTICE_AFTER_S = 1.0
@@ -24,3 +27,53 @@ def build_solver(skeleton: Skeleton, config: SolverConfig) -> Solver:
         return Solver(skeleton, config)
     finally:
         timer.cancel()
+
+
+# -- the avatar in the world (issue 17): the camera model and root motion, for run and convert alike
+
+def add_world_arguments(parser, none_defaults: bool = False) -> None:
+    """``--camera-fov``, ``--camera-pitch``, ``--root``, ``--no-root-motion``. ``none_defaults``:
+    every default None (``run``: so that ``--config`` values apply unless a flag is given)."""
+    d = (lambda v: None) if none_defaults else (lambda v: v)    # noqa: E731
+    a = parser.add_argument
+    a("--camera-fov", type=float, metavar="DEG", default=d(DEFAULT_FOV_DEG),
+      help=f"the camera's horizontal field of view, degrees (default {DEFAULT_FOV_DEG:g}, a typical webcam): "
+           "the camera model that places the hips on the floor")
+    a("--camera-pitch", type=float, metavar="DEG", default=None,
+      help="the camera's tilt, degrees down (default: estimated from the person's soles, else their vertical)")
+    a("--root", choices=ROOT_MODES, default=d("relative"),
+      help="relative: the first tracked frame at the avatar's origin (default); absolute: the place relative "
+           "to the camera")
+    a("--no-root-motion", action="store_true", default=d(False),
+      help="hips stay at the avatar's rest x, z and the camera's tilt is not taken out (the solve before "
+           "root motion)")
+
+
+def world_config(ns) -> dict:
+    """The SolverConfig fields of :func:`add_world_arguments`' values (an argparse namespace or
+    ``RunSettings``); SolverConfig checks them."""
+    fov = getattr(ns, "camera_fov", None)
+    root = getattr(ns, "root", None)
+    return {"camera_fov_deg": DEFAULT_FOV_DEG if fov is None else fov, "camera_pitch_deg": getattr(ns, "camera_pitch", None),
+            "root": "relative" if root is None else root, "root_motion": not getattr(ns, "no_root_motion", False)}
+
+
+def camera_report(solver: Solver) -> dict:
+    """The ``"camera"`` object of the hello message and ``/status``: the field of view and aspect
+    ratio in use, the root mode (``off`` without root motion) and the tilt estimate (``source``:
+    ``floor``, ``body`` — the fallback, said so by ``fallback: true`` —, ``given``, ``none`` while
+    nothing was seen yet, ``off``)."""
+    cfg = solver.config
+    tilt = solver.tilt
+    return {"fov_deg": cfg.camera_fov_deg, "aspect": round(cfg.camera_aspect, 4),
+            "root": cfg.root if cfg.root_motion else "off", "tilt": tilt, "fallback": tilt["source"] == "body"}
+
+
+def image_rows(lm) -> "np.ndarray | None":
+    """A ``LandmarkArrays``' image rows as ``Solver.solve_rows`` takes them (NaN where a frame has
+    none), or None when it kept none."""
+    if lm.image is None or not lm.has_image.any():
+        return None
+    out = np.array(lm.image[:, :, :3], dtype=np.float64)
+    out[~lm.has_image] = np.nan
+    return out

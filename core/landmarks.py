@@ -72,11 +72,14 @@ class LandmarkFrame:
     t: seconds from the start of the recording.
     world: ``(33, 5)`` MediaPipe world rows, or None when no person was found.
     image: ``(33, 5)`` MediaPipe image rows, or None.
+    image_size: the source frame's ``(width, height)`` in pixels when known (the camera model's
+    aspect ratio: normalised image x and y are fractions of different lengths).
     """
 
     t: float
     world: np.ndarray | None
     image: np.ndarray | None = None
+    image_size: tuple[int, int] | None = None
 
     @property
     def tracked(self) -> bool:

@@ -1060,6 +1060,7 @@ class Solver:
         self.config = config or SolverConfig()
         self._rig = _build_rig(skeleton, self.config)
         self._zeros = np.zeros((L.COUNT, 5))
+        self._size: tuple[int, int] | None = None
         # Compile (first run) or load from numba's cache now, so the first live frame never stalls
         # (the batch path's loop loads on its first use).
         self.reset()
@@ -1114,6 +1115,12 @@ class Solver:
         self._st[o + tilt.T_UP:o + tilt.T_UP + 3] = up
         self._st[o + tilt.T_HAVE] = have
 
+    def _take_size(self, frame: LandmarkFrame) -> None:
+        size = frame.image_size
+        if size is not None and size != self._size:
+            self.set_image_size(*size)
+            self._size = size
+
     @staticmethod
     def _image(image) -> tuple[np.ndarray, bool]:
         """Image rows as the step reads them (``(33, ≥2)``), and whether there are any."""
@@ -1136,6 +1143,7 @@ class Solver:
         if rows.ndim != 2 or rows.shape[0] != L.COUNT or rows.shape[1] < 4:     # (the step reads 33 × 4)
             raise ValueError(f"landmark rows must be (33, ≥4), not {rows.shape}")
         img, has_img = self._image(frame.image if tracked else None)
+        self._take_size(frame)
         out = np.empty((len(rig.names), 4))
         t = float(frame.t)
         if not math.isfinite(t):
@@ -1166,6 +1174,9 @@ class Solver:
         tracked = np.fromiter((f.world is not None for f in frames), dtype=bool, count=n)
         rows = np.zeros((n, L.COUNT, 5))
         image = None
+        sized = next((f for f in frames if f.image_size is not None), None)
+        if sized is not None:
+            self._take_size(sized)
         for i, f in enumerate(frames):
             if f.world is not None:
                 rows[i] = f.world

@@ -108,7 +108,8 @@ class PoseEstimator:
                 image = self._image.apply(t_ns, self._vis.apply(image[:COUNT]), w, h, roi_scale)
                 world = self._world.apply(t_ns, world[:COUNT])
                 world[:, 3] = image[:, 3]  # the smoothed visibility, as MediaPipe copies it
-        return LandmarkFrame(float(t), np.ascontiguousarray(world[:COUNT]), np.ascontiguousarray(image[:COUNT]))
+        return LandmarkFrame(float(t), np.ascontiguousarray(world[:COUNT]), np.ascontiguousarray(image[:COUNT]),
+                             image_size=(int(w), int(h)))     # (the solver's camera model: its aspect ratio)
 
     def close(self) -> None:
         """Release the sessions."""

@@ -20,6 +20,7 @@ const state = (window.__posebridge = {
   error: null,
   screen: {}, // bone → [x, y] CSS pixels of the rendered joint
   bonesOverlay: false, // sticks drawn along the avatar's bones
+  hips: null, // [x, y, z] world position of the hips (metres; root motion moves it over the floor)
 });
 
 const params = new URLSearchParams(location.search);
@@ -45,6 +46,9 @@ scene.add(new THREE.HemisphereLight(0xffffff, 0x444455, 2.0));
 const sun = new THREE.DirectionalLight(0xffffff, 1.5);
 sun.position.set(1, 2, 3);
 scene.add(sun);
+// The floor (y = 0, 0.5 m squares): root motion moves the avatar over it.
+const grid = new THREE.GridHelper(20, 40, 0x6a7890, 0x3a4354);
+scene.add(grid);
 
 window.addEventListener('resize', () => {
   camera.aspect = window.innerWidth / window.innerHeight;
@@ -81,6 +85,27 @@ function frameCamera(object) {
   const dist = Math.max(needH, needW) / (2 * Math.tan(fov / 2)) + size.z;
   camera.position.set(center.x, center.y, center.z + dist);
   camera.lookAt(center);
+  viewBase = { pos: camera.position.clone(), target: center.clone() };
+  const h = vrm.humanoid.getNormalizedBoneNode('hips');
+  restHipsWorld = h ? h.getWorldPosition(new THREE.Vector3()) : null;
+}
+
+// The camera follows the avatar over the floor (x, z only, eased), so a walk stays in view while
+// the grid shows it moving.
+let viewBase = null;
+const follow = new THREE.Vector3();
+let restHipsWorld = null;
+function followAvatar(dt) {
+  const hips = vrm.humanoid.getNormalizedBoneNode('hips');
+  if (!hips) return;
+  const p = hips.getWorldPosition(new THREE.Vector3());
+  state.hips = [p.x, p.y, p.z];
+  if (!viewBase || !restHipsWorld) return;
+  const k = 1 - Math.exp(-dt / 0.5);
+  follow.x += (p.x - restHipsWorld.x - follow.x) * k;
+  follow.z += (p.z - restHipsWorld.z - follow.z) * k;
+  camera.position.copy(viewBase.pos).add(follow);
+  camera.lookAt(viewBase.target.clone().add(follow));
 }
 
 async function loadAvatar() {
@@ -281,6 +306,7 @@ function tick() {
       pending = null;
     }
     vrm.update(dt);
+    followAvatar(dt);
     if (sticks.length) updateBoneOverlay();
   }
   renderer.render(scene, camera);
