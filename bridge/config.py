@@ -80,6 +80,10 @@ _PATH_LISTS = ("record",)
 _LISTS = ("vmc", "record", "allow_origin")
 
 
+#: A settings file is a few lines; anything larger is not one.
+MAX_CONFIG = 1 << 20
+
+
 def _is_path_like(value: str) -> bool:
     return not value.startswith("camera:")
 
@@ -91,7 +95,13 @@ def load_config(path: str | os.PathLike) -> dict:
     """
     p = Path(path)
     try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        if p.exists() and not p.is_file():   # /dev/zero, a FIFO: never read to their end
+            raise FormatError(f"{path}: cannot open config: not a regular file")
+        with open(p, "rb") as fh:
+            raw = fh.read(MAX_CONFIG + 1)
+        if len(raw) > MAX_CONFIG:
+            raise FormatError(f"{path}: cannot open config: larger than {MAX_CONFIG // 1024} KB")
+        data = tomllib.loads(raw.decode("utf-8"))
     except OSError as exc:
         raise FormatError(f"{path}: cannot open config: {exc.strerror}") from None
     except UnicodeDecodeError:

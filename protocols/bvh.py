@@ -12,10 +12,10 @@ value replaces that component of the joint's OFFSET (as Blender and bvhio do).
 """
 from __future__ import annotations
 
+import math
 import os
 import re
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
@@ -24,6 +24,7 @@ from posebridge.core.pose import Pose
 from posebridge.core.skeleton import Skeleton
 from posebridge.protocols import FormatError
 from posebridge.protocols.glb import write_atomic
+from posebridge.protocols.limits import read_bytes
 from posebridge.protocols.vrma import pose_tracks
 
 #: posebridge's BVH unit: centimetres per metre.
@@ -87,12 +88,13 @@ def _tokens(text: str) -> list[tuple[str, int]]:
     return out
 
 
+#: The largest BVH read (it is parsed whole; mocap clips are a few MB).
+MAX_BVH = 256 << 20
+
+
 def read_bvh(path: str | os.PathLike) -> BvhClip:
     """Parse a BVH file. Raises FormatError with the line number for anything malformed."""
-    try:
-        text = Path(path).read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise FormatError(f"{path}: cannot open: {exc.strerror}") from None
+    text = read_bytes(path, MAX_BVH, "BVH file").decode("utf-8", errors="replace")
     m = re.search(r"^\s*MOTION\s*$", text, flags=re.MULTILINE)
     if m is None:
         raise FormatError(f"{path}: not a BVH file (no MOTION section)")
@@ -180,9 +182,13 @@ def read_bvh(path: str | os.PathLike) -> BvhClip:
         frame_time = float(hdr[1].split(":")[1])
     except (IndexError, ValueError):
         raise FormatError(f"{path}:{first_motion_line}: expected 'Frames: N' and 'Frame Time: T'") from None
+    if n_frames < 1 or not (math.isfinite(frame_time) and frame_time > 0):
+        raise FormatError(f"{path}:{first_motion_line}: expected 'Frames: N' (N ≥ 1) and a positive 'Frame Time: T'")
     body_start = lines.index(hdr[1]) + 1
     rows = [ln for ln in lines[body_start:] if ln.strip()]
     n_ch = sum(len(c) for c in channels)
+    if n_ch == 0:
+        raise FormatError(f"{path}: HIERARCHY declares no CHANNELS")
     try:
         data = np.array(" ".join(rows[:n_frames]).split(), dtype=np.float64)
     except ValueError:
@@ -233,6 +239,10 @@ def _unwrap(deg: np.ndarray) -> np.ndarray:
     return np.degrees(np.unwrap(np.radians(deg), axis=0))
 
 
+#: The highest frame rate taken from the poses' own spacing (when no fps is given).
+MAX_DERIVED_FPS = 1000.0
+
+
 def bvh_text(poses: list[Pose], skeleton: Skeleton, fps: float | None = None) -> str:
     """The BVH file for ``poses`` on ``skeleton`` (see the module docstring for units and axes).
 
@@ -243,7 +253,12 @@ def bvh_text(poses: list[Pose], skeleton: Skeleton, fps: float | None = None) ->
         dt = np.diff([p.t for p in poses])
         dt = dt[dt > 0]
         fps = 1.0 / float(np.median(dt)) if dt.size else 30.0
-    tracks = pose_tracks(poses, skeleton, fps)
+        # BVH has one frame time: poses a nanosecond apart must not set a billion-frame grid, and
+        # a recording's long pause is held (a recorded session is never refused at stop).
+        fps, hold = min(fps, MAX_DERIVED_FPS), True
+    else:
+        hold = False
+    tracks = pose_tracks(poses, skeleton, fps, hold_gaps=hold)
     names, parents, offs = skeleton.names, skeleton.parents, skeleton.rest_local * CM_PER_M
     children: dict[int, list[int]] = {i: [] for i in range(len(names))}
     for i, p in enumerate(parents):

@@ -39,12 +39,23 @@ class Tracks:
     hips: np.ndarray
 
 
-def pose_tracks(poses: list[Pose], skeleton: Skeleton, fps: float | None = None) -> Tracks:
+#: Resampling bounds: a gap between two poses longer than this (seconds) is not filled with
+#: frames (an error, or held: see ``pose_tracks``) …
+MAX_GAP_S = 60.0
+#: … and no resampled recording has more frames than this (about 9 hours at 60 fps).
+MAX_FRAMES = 2_000_000
+
+
+def pose_tracks(poses: list[Pose], skeleton: Skeleton, fps: float | None = None, *,
+                hold_gaps: bool = False) -> Tracks:
     """Stack poses into :class:`Tracks` for ``skeleton``; resample at ``fps`` when given.
 
     Frames whose time does not increase (as float32, glTF's time type) are dropped: glTF animation
     inputs must be strictly increasing. Resampling slerps rotations and lerps the hips position
-    on the grid ``t0 + k / fps`` up to the last source time.
+    on the grid ``t0 + k / fps`` up to the last source time. A gap over ``MAX_GAP_S`` between two
+    poses is a FormatError when resampling (it would be filled with frames), unless ``hold_gaps``:
+    then the time after it moves up so the gap lasts one frame (the recording is kept, shorter).
+    More than ``MAX_FRAMES`` resampled frames is a FormatError.
     """
     if not poses:
         raise FormatError("no poses to write: the recording is empty")
@@ -75,6 +86,18 @@ def pose_tracks(poses: list[Pose], skeleton: Skeleton, fps: float | None = None)
     keep = _increasing_float32(times)
     times, rot, hips = times[keep], quat.make_continuous(quat.normalize(rot[keep])), hips[keep]
     if fps is not None and len(times) > 1:
+        gaps = np.diff(times)
+        worst = int(np.argmax(gaps))
+        if gaps[worst] > MAX_GAP_S:
+            if not hold_gaps:
+                raise FormatError(f"a gap of {gaps[worst]:.6g} s between poses at t = {times[worst]:.6g} s "
+                                  f"(over {MAX_GAP_S:g} s): resampling at {fps:g} fps would fill it with frames; "
+                                  "cut the gap out or write without resampling")
+            times = times - np.concatenate(([0.0], np.cumsum(np.where(gaps > MAX_GAP_S, gaps - 1.0 / fps, 0.0))))
+        frames = int(min(np.floor((times[-1] - times[0]) * fps + 1e-9), 2.0 ** 62)) + 1
+        if frames > MAX_FRAMES:
+            raise FormatError(f"resampling {times[-1] - times[0]:.6g} s at {fps:g} fps would make {frames} frames, "
+                              f"more than {MAX_FRAMES}")
         grid = times[0] + np.arange(int(np.floor((times[-1] - times[0]) * fps + 1e-9)) + 1) / fps
         grid = grid[_increasing_float32(grid)]
         rot, hips = sample(times, rot, hips, grid)
