@@ -86,6 +86,18 @@ class LandmarkFrame:
         return self.world is not None
 
 
+#: Image x, y (normalised to the frame's width and height) outside this range are no person in
+#: view: a model's landmarks reach a little past the frame's edges, never a frame-width beyond.
+IMAGE_RANGE = (-1.0, 2.0)
+
+
+def image_plausible(rows: np.ndarray) -> bool:
+    """Whether ``(33, ≥2)`` image rows have every x, y within :data:`IMAGE_RANGE` (NaN fails)."""
+    xy = np.asarray(rows)[:, :2]
+    lo, hi = IMAGE_RANGE
+    return bool(np.all((xy >= lo) & (xy <= hi)))
+
+
 def as_rows(values, *, what: str = "landmarks") -> np.ndarray:
     """Normalise a 33×(3|4|5) nested list/array to a finite ``(33, 5)`` float64 array.
 

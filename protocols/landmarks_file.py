@@ -17,7 +17,7 @@ from typing import Iterator
 import numpy as np
 import orjson
 
-from posebridge.core.landmarks import COUNT, LandmarkFrame, as_rows
+from posebridge.core.landmarks import COUNT, LandmarkFrame, as_rows, image_plausible
 from posebridge.protocols import FormatError
 from posebridge.protocols.journal import JsonlJournal
 from posebridge.protocols.limits import MAX_FILE, MAX_LINE, LineTooLong, open_regular, read_bytes, read_line
@@ -86,6 +86,8 @@ def _parse_frame(obj, line_no: int) -> LandmarkFrame:
     image = obj.get("image", None)
     w = None if world is None else as_rows(world, what="world")
     im = None if image is None else as_rows(image, what="image")
+    if im is not None and not image_plausible(im):
+        im = None   # absurd image coordinates (1e200): the frame keeps its world rows, no image rows
     return LandmarkFrame(t, w, im)
 
 

@@ -106,10 +106,13 @@ def pose_tracks(poses: list[Pose], skeleton: Skeleton, fps: float | None = None,
 
 
 def _increasing_float32(times: np.ndarray) -> np.ndarray:
-    """Mask of the times that, as float32, come strictly after every earlier kept one."""
-    t32 = times.astype(np.float32)
+    """Mask of the times that, as float32, come strictly after every earlier kept one (a time past
+    float32's range, which glTF cannot store, is never kept)."""
+    fits = np.abs(times) < float(np.finfo(np.float32).max)
+    t32 = np.where(fits, times, -np.inf).astype(np.float32)
     keep = np.ones(len(times), dtype=bool)
     keep[1:] = t32[1:] > np.maximum.accumulate(t32)[:-1]
+    keep &= fits
     return keep
 
 

@@ -395,3 +395,17 @@ def test_the_banner_urls_work_with_a_token_and_no_paths_leak(tmp_path):
     for text in (json.dumps(st), json.dumps(h)):
         assert str(tmp_path) not in text and "mine.landmarks.jsonl" in text
     assert st["recording"] == ["r.pose.jsonl"]
+
+
+def test_absurd_image_coordinates_leave_the_frame_its_world_rows(tmp_path):
+    head, *frames = sample_lines()
+    rows = [json.loads(x) for x in frames[:3]]
+    rows[1]["image"][4][0] = 1e200
+    rows[2]["image"][4][1] = -1.5         # a frame-width and a half outside: no person in view
+    path = tmp_path / "img.landmarks.jsonl"
+    path.write_text("\n".join([head, *map(json.dumps, rows)]) + "\n")
+    for reader in (read_landmark_arrays, read_landmark_file_by_lines):
+        _, got = reader(path)
+        fr = got.frames() if hasattr(got, "frames") else got
+        assert [f.image is not None for f in fr] == [True, False, False]
+        assert all(f.world is not None for f in fr)
