@@ -48,7 +48,7 @@ from websockets.server import ServerProtocol
 from posebridge.errors import UserError
 from posebridge.core.pose import Pose
 from posebridge.protocols import ws_messages
-from posebridge.ws_policy import Decision, Outbox, Policy, RepeatLimiter
+from posebridge.ws_policy import Outbox, Policy, RepeatLimiter
 
 log = logging.getLogger("posebridge.ws")
 

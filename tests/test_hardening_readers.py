@@ -409,3 +409,48 @@ def test_absurd_image_coordinates_leave_the_frame_its_world_rows(tmp_path):
         fr = got.frames() if hasattr(got, "frames") else got
         assert [f.image is not None for f in fr] == [True, False, False]
         assert all(f.world is not None for f in fr)
+
+
+def test_the_pipeline_drops_and_counts_a_non_finite_pose_and_keeps_the_recording(tmp_path):
+    """The output boundary: should a solver ever give a NaN pose (the real one holds against every
+    input above), that frame reaches no output and no recording; the .vrma is still written."""
+    from posebridge.core.skeleton import default_skeleton
+    from posebridge.core.solver import Solver, SolverConfig
+    from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
+    from posebridge.recorders import make_recorders
+    from posebridge.sources import LandmarkReplay
+    from posebridge.telemetry import Telemetry
+    from posebridge.protocols.glb import read_glb as _read
+
+    skel = default_skeleton()
+
+    class Poisoned(Solver):
+        """The real solver; its 10th and 20th poses corrupted (one NaN rotation, one inf hips)."""
+        n = 0
+
+        def solve(self, frame):
+            pose = super().solve(frame)
+            if pose is not None:
+                Poisoned.n += 1
+                if Poisoned.n == 10:
+                    pose.rotations = pose.rotations.copy()
+                    pose.rotations[3, 1] = np.nan
+                if Poisoned.n == 20:
+                    pose.hips_position = np.array([0.0, np.inf, 0.0])
+            return pose
+
+    sent = []
+    recs = make_recorders([str(tmp_path / "p.vrma"), str(tmp_path / "p.pose.jsonl")], skeleton=skel, avatar=None,
+                          avatar_label="default", mirror=False, source="sample", fps=30.0)
+    tel = Telemetry()
+    res = Pipeline(LandmarkReplay(SAMPLE), Poisoned(skel, SolverConfig()), [FnOutput("x", sent.append)], recs, None,
+                   tel, PipelineConfig(speed=8.0, log_interval=0)).run(30)
+    assert res.reason == "end"
+    n = len(sample_lines()) - 1
+    assert tel.counters.get("nonfinite_dropped") == 2
+    # (A live output may skip a frame a busy stage dropped: latest frame wins.)
+    assert 0.9 * n < len(sent) <= n - 2 and all(np.isfinite(p.rotations).all() and np.isfinite(p.hips_position).all()
+                                      for p in sent)
+    _, poses = read_pose_file(tmp_path / "p.pose.jsonl")
+    assert len(poses) == n - 2
+    assert _read(tmp_path / "p.vrma").json["animations"]
