@@ -103,7 +103,7 @@ class LandmarkReplay:
         """Read the file now; raises FormatError (one line) for unreadable input."""
         if self.frames is None:
             header, frames = load_landmarks(self.path, self._fps_arg, self.report)
-            for line in self.report.lines(self.path):
+            for line in self.report.lines(self.path, limit=20):   # then one line with the count
                 log.warning("%s", line)
             if not frames:
                 raise FormatError(f"{self.path}: no frames to replay")

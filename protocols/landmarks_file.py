@@ -43,15 +43,44 @@ class LandmarkHeader:
         return d
 
 
+class SkipList(list):
+    """A list that keeps its first ``CAP`` items and counts the rest in ``more``: a file of millions
+    of bad lines must not grow a report without bound."""
+
+    CAP = 1000
+
+    def __init__(self, items=()):
+        super().__init__()
+        self.more = 0
+        self.extend(items)
+
+    def append(self, item) -> None:
+        if len(self) < self.CAP:
+            super().append(item)
+        else:
+            self.more += 1
+
+    def extend(self, items) -> None:
+        for item in items:
+            self.append(item)
+
+
 @dataclass
 class ReadReport:
-    """What a reader skipped: ``(line_number, reason)`` pairs, 1-based line numbers."""
+    """What a reader skipped: ``(line_number, reason)`` pairs, 1-based line numbers (the first
+    ``SkipList.CAP`` of them; ``skipped.more`` counts the rest)."""
 
-    skipped: list[tuple[int, str]] = field(default_factory=list)
+    skipped: list[tuple[int, str]] = field(default_factory=SkipList)
     truncated_tail: bool = False
 
-    def lines(self, path: str | os.PathLike) -> list[str]:
-        out = [f"{path}:{n}: skipped: {why}" for n, why in self.skipped]
+    def lines(self, path: str | os.PathLike, limit: int | None = None) -> list[str]:
+        """One line per skipped line (the first ``limit`` of them), then one line with the count
+        of the rest."""
+        limit = len(self.skipped) if limit is None else limit
+        more = max(0, len(self.skipped) - limit) + getattr(self.skipped, "more", 0)
+        out = [f"{path}:{n}: skipped: {why}" for n, why in self.skipped[:limit]]
+        if more:
+            out.append(f"{path}: skipped {more} more bad lines")
         if self.truncated_tail:
             out.append(f"{path}: last line is truncated (a crashed journal?); ignored")
         return out
@@ -302,7 +331,7 @@ def read_landmark_arrays(path: str | os.PathLike, report: ReadReport | None = No
 def _read_frames_in_blocks(fh, report: ReadReport, keep_image: bool) -> LandmarkArrays:
     """The frames after the header line, ``_BLOCK`` bytes of whole lines at a time."""
     ts, worlds, images, trackeds, has_images, oks = [], [], [], [], [], []
-    skipped: list[tuple[int, str]] = []
+    skipped = SkipList()
     truncated = False
     line_no = 1              # lines consumed so far (the header's is 1)
     carry = b""              # the unfinished line at the end of the data so far
@@ -387,6 +416,8 @@ def _read_frames_in_blocks(fh, report: ReadReport, keep_image: bool) -> Landmark
     for j in np.flatnonzero(back).tolist():
         skipped.append((int(rows[j]), f"'t' goes backwards ({float(t[j])} after {float(before[j])})"))
     report.skipped.extend(sorted(skipped))
+    if hasattr(report.skipped, "more"):
+        report.skipped.more += skipped.more
     if back.any():
         keep = ~back
         t, world, tracked, has_image = t[keep], world[keep], tracked[keep], has_image[keep]

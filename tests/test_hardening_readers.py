@@ -454,3 +454,16 @@ def test_the_pipeline_drops_and_counts_a_non_finite_pose_and_keeps_the_recording
     _, poses = read_pose_file(tmp_path / "p.pose.jsonl")
     assert len(poses) == n - 2
     assert _read(tmp_path / "p.vrma").json["animations"]
+
+
+def test_a_file_of_bad_lines_gives_a_bounded_report_and_a_short_log(tmp_path):
+    head, *frames = sample_lines()
+    path = tmp_path / "bad.landmarks.jsonl"
+    path.write_text(head + "\n" + '{"t":\n' * 200_000 + "\n".join(frames[:10]) + "\n")
+    for reader in (read_landmark_arrays, read_landmark_file_by_lines):
+        rep = ReadReport()
+        _, got = reader(path, rep)
+        assert len(rep.skipped) == 1000 and rep.skipped.more == 199_000
+        assert rep.lines(path, limit=20)[-1].endswith("skipped 199980 more bad lines")
+    rc, lines, _, _ = cli(["run", "--source", path.name, "--no-vmc", "--no-ws", "--duration", "1"], tmp_path)
+    assert rc == 0 and len(lines) < 30, lines[:30]
