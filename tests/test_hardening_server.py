@@ -384,3 +384,36 @@ def test_repeat_limiter_says_how_many_it_held():
     now[0] = 11.0
     assert lim("a") == " (and 5 more like it in the last 11 s)"
     assert lim("a") is None
+
+
+def test_allow_origin_from_the_flag_and_the_config_file(tmp_path):
+    """`posebridge run --allow-origin URL` (and ``allow-origin`` in the TOML) lets that page in."""
+    def free_port() -> int:
+        with socket.socket() as s:
+            s.bind(("127.0.0.1", 0))
+            return s.getsockname()[1]
+
+    (tmp_path / "c.toml").write_text('allow-origin = ["https://cfg.example"]\n')
+    sample = ROOT / "recordings" / "sample.landmarks.jsonl"
+    for extra, allowed in ((["--allow-origin", "https://me.example:8443"], "https://me.example:8443"),
+                           (["--config", "c.toml"], "https://cfg.example")):
+        port = free_port()
+        p = subprocess.Popen([sys.executable, "-m", "posebridge.cli", "run", "--source", str(sample), "--loop",
+                              "--no-vmc", "--ws", f"127.0.0.1:{port}", *extra], cwd=tmp_path,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            for _ in range(50):
+                if p.stdout.readline().strip().startswith("stop"):
+                    break
+
+            async def main():
+                async with connect(f"ws://127.0.0.1:{port}/ws", origin=allowed) as ws:
+                    assert json.loads(await asyncio.wait_for(ws.recv(), 5))["type"] == "hello"
+                with pytest.raises(InvalidStatus) as exc:
+                    async with connect(f"ws://127.0.0.1:{port}/ws", origin="https://other.example"):
+                        pass
+                assert exc.value.response.status_code == 403
+            asyncio.run(main())
+        finally:
+            p.terminate()
+            p.communicate(timeout=20)
