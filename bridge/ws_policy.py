@@ -1,13 +1,13 @@
 """What the WebSocket/viewer server accepts, decided without sockets (bridge/ws_server.py does the I/O).
 
 - :class:`Policy`: which requests are let in. A request must name one of the bound host names in
-  its ``Host`` header (``127.0.0.1``, ``localhost``, ``::1``, the configured host; any name when the
-  bind is a wildcard address, which needs a token) — a web page reached through DNS rebinding names
-  its own domain and is refused. A browser's ``Origin`` must be the page's own origin or one given
-  with ``--allow-origin``; ``null`` and every other origin are refused, so another web page cannot
-  open the stream. When a token is set every route needs it: ``?token=…``, or the cookie the
-  viewer page sets when it is opened with the token (its module and style files are fetched
-  without a query string).
+  its ``Host`` header (``127.0.0.1``, ``localhost``, ``::1``, the configured host) — a web page
+  reached through DNS rebinding names its own domain and is refused; a bind other machines reach
+  (``--allow-remote``, which needs a token) answers any name. A browser's ``Origin`` must be the
+  page's own origin or one given with ``--allow-origin``; ``null`` and every other origin are
+  refused, so another web page cannot open the stream. When a token is set every route needs it:
+  ``?token=…``, or the cookie the viewer page sets when it is opened with the token (its module
+  and style files are fetched without a query string).
 - :class:`Outbox`: one client's queue of encoded frames, latest frame wins.
 - :class:`RepeatLimiter`: the same log line at most once a period, then one line with a count.
 
@@ -89,6 +89,10 @@ class Policy:
     token: the secret, or None (then no route needs one).
     allow_origins: extra ``Origin`` values allowed (``--allow-origin https://me.example:8080``).
     files: the request paths served from files (the server's fixed table).
+    remote: the bind is reachable from other machines (``--allow-remote``, which needs a token):
+        any host name is answered, since other machines name this one as they know it; the token
+        keeps web pages out (a DNS-rebound page has neither it nor its cookie, which is this
+        host's).
     """
 
     bound_host: str
@@ -96,6 +100,7 @@ class Policy:
     token: str | None = None
     allow_origins: tuple[str, ...] = ()
     files: frozenset[str] = frozenset()
+    remote: bool = False
 
     def __post_init__(self) -> None:
         origins = []
@@ -105,7 +110,7 @@ class Policy:
                 raise ValueError(f"--allow-origin {o!r}: expected an origin like https://example.com:8080")
             origins.append(n)
         self._origins = frozenset(origins)
-        self._any_host = self.bound_host.strip("[]") in _WILDCARD
+        self._any_host = self.remote or self.bound_host.strip("[]") in _WILDCARD
         self._hosts = LOOPBACK_NAMES | {self.bound_host.strip("[]").lower()}
 
     @property

@@ -163,7 +163,8 @@ class WsServer:
     def __init__(self, host: str, port: int, avatar_path: str | Path | None, hello: dict,
                  status: Callable[[], dict] | None = None, allow_remote: bool = False,
                  token: str | None = None, allow_origins: tuple[str, ...] | list[str] = ()):
-        if not is_loopback(host):
+        remote = not is_loopback(host)
+        if remote:
             if not allow_remote:
                 raise WsServerError(f"refusing to serve on {host}:{port}, which other machines can reach: "
                                     "bind 127.0.0.1, or allow remote clients explicitly and set a token")
@@ -178,7 +179,8 @@ class WsServer:
         self._status = status
         self._files = self._file_table()
         try:
-            self._policy = Policy(host, self.port, self.token, self.allow_origins, frozenset(self._files))
+            self._policy = Policy(host, self.port, self.token, self.allow_origins, frozenset(self._files),
+                                  remote=remote)
         except ValueError as exc:
             raise WsServerError(str(exc)) from None
         self._conns: set[_Conn] = set()

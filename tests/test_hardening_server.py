@@ -417,3 +417,10 @@ def test_allow_origin_from_the_flag_and_the_config_file(tmp_path):
         finally:
             p.terminate()
             p.communicate(timeout=20)
+
+
+def test_a_remote_bind_answers_any_host_name_but_only_with_the_token():
+    pol = Policy("192.168.1.5", 8765, "t", (), frozenset({"/"}), remote=True)
+    assert pol.decide("GET", "/ws?token=t", {"host": "mypc.local:8765"}).route == "ws"
+    assert pol.decide("GET", "/ws", {"host": "mypc.local:8765"}).status == 403
+    assert pol.decide("GET", "/ws?token=t", {"host": "mypc.local:8765", "origin": "https://evil.example"}).status == 403
