@@ -104,6 +104,7 @@ class SolverConfig:
     camera_fov_deg: float = camera.DEFAULT_FOV_DEG     # horizontal field of view
     camera_aspect: float = camera.DEFAULT_ASPECT        # image width / height
     camera_pitch_deg: float | None = None   # given (down > 0): no estimate; None: estimated
+    foot_lock: bool = True      # with root motion: a planted foot held where it landed (two-bone leg IK)
 
     def __post_init__(self) -> None:
         if self.smoothing is True or self.smoothing is False:
@@ -182,6 +183,8 @@ F_REST_X = _f.add(L.COUNT * 3)          # the input the rest pose gives (MediaPi
 F_SIGMA = _f.add(L.COUNT)               # measurement noise per landmark (metres, per axis)
 F_Q = _f.add(N_Z)                       # process noise per coordinate (m²/s³), the root's last
 F_FOCAL = _f.add(2)                     # fx, fy (image width and height units)
+F_LEG_REST = _f.add(2 * 3 * 3)          # per leg: upper leg from the hips, lower leg from it, foot from that (rest)
+F_SOLE_REST = _f.add(4 * 3)             # the avatar's heel and toe markers from their foot bone (rest)
 F_ROOT_SD = _f.add(3)                   # the root's measurement noise per camera axis, per metre of depth
 F_LEG_CHAIN = _f.add(1)                 # the avatar's hip→knee→ankle length
 F_GROUND_OFFSET = _f.add(1)             # rest height of the foot landmarks
@@ -214,6 +217,7 @@ I_GATE = _i.add(B_MAX * N_GATE)         # landmarks each bone's rotation needs (
 I_WORLD = _i.add(1)                     # 1: tilt and root motion (SolverConfig.root_motion)
 I_ABSOLUTE = _i.add(1)                  # 1: the root camera-relative, not from the first frame
 I_TILT_HELD = _i.add(1)                 # 1: the tilt estimate is not updated (offline's second pass)
+I_FOOT_LOCK = _i.add(1)
 I_FIT = _i.add(N_FIT)                   # the landmarks the root is fitted to (raw)
 I_SIZE = _i.size
 
@@ -242,6 +246,15 @@ S_T_ROOT0 = _s.add(1)                   # its time
 S_LEG_SUM = _s.add(1)                   # the person's leg length (hip→knee→ankle, m): sum…
 S_LEG_N = _s.add(1)                     # …over this many frames
 S_HIPS_XZ = _s.add(2)                   # the hips' place on the floor, last frame out (VRM1, m)
+#: Per foot: planted (1.0), the lock's blend weight, where it was planted (3: the sole point that
+#: touched, FOOT_J: 0 heel, 1 toe), its last unlocked
+#: place over the last FOOT_RING frames (time, x, y, z each, oldest overwritten), how many were
+#: pushed; then the time of the last frame the feet saw.
+FOOT_RING = 12
+FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PAST = 0, 1, 2, 5, 6, 7
+FOOT_LEN = FOOT_PAST + 4 * FOOT_RING
+S_FOOT = _s.add(2 * FOOT_LEN)
+S_T_FOOT = _s.add(1)
 #: The frames a fixed lag holds: time, tracked, and which landmarks were seen, per slot.
 RING_T, RING_TRACKED, RING_SEEN = 0, 1, 2
 RING_LEN = 2 + L.COUNT
@@ -304,6 +317,15 @@ MOTION_BODY, MOTION_HAND, MOTION_FOOT = 6.0, 12.0, 8.0
 #: process noise (m²/s³): the hips move more smoothly than any landmark.
 NOISE_ROOT = (0.0008, 0.0008, 0.004)
 MOTION_ROOT = 1.0
+#: Foot contact (issue 17): planted when a heel or toe is within CONTACT_IN_M of the floor and the
+#: foot slower than CONTACT_IN_SPEED; released above CONTACT_OUT_SPEED, CONTACT_DRIFT_M from where it
+#: was planted, or CONTACT_OUT_M above the floor; the lock blends in and out over FOOT_BLEND_S.
+CONTACT_IN_M, CONTACT_IN_SPEED = 0.03, 0.3
+CONTACT_OUT_M, CONTACT_OUT_SPEED, CONTACT_DRIFT_M = 0.06, 1.0, 0.2
+FOOT_BLEND_S = 0.075
+#: A live foot jitters by a centimetre or two a frame (0.3–0.6 m/s at 30 fps): its speed is judged
+#: over at least this long (and at most FOOT_SPAN_MAX_S), from where it was then to where it is now.
+FOOT_SPAN_S, FOOT_SPAN_MAX_S = 0.25, 0.4
 #: Seconds of roots whose line gives the first frame's place (the relative origin): the avatar's
 #: place may shift by the first frame's noise (centimetres) over this long, then stays.
 ORIGIN_S = 1.0
@@ -790,13 +812,168 @@ def _place(rf, ri, st, t, tracked, z):
 
 
 @njit(cache=True)
+def _lowest_sole(rf, ri, out):
+    """The lowest of the avatar's heel and toe markers (metres, relative to the hips bone) in the
+    pose ``out (B, 4)`` (local rotations; the toes stay at rest): forward kinematics of the legs."""
+    qh = (out[0, 0], out[0, 1], out[0, 2], out[0, 3])
+    low = math.inf
+    for k in range(2):
+        b = I_LIMB_BONES + 3 * (k + 2)
+        q_up = mul_parts(qh, _q4(out[ri[b]], 0))
+        q_low = mul_parts(q_up, _q4(out[ri[b + 1]], 0))
+        q_foot = mul_parts(q_low, _q4(out[ri[b + 2]], 0))
+        o = F_LEG_REST + 9 * k
+        p = rotate_parts(qh, _v3(rf, o))
+        p = _axpy(1.0, rotate_parts(q_up, _v3(rf, o + 3)), p)
+        p = _axpy(1.0, rotate_parts(q_low, _v3(rf, o + 6)), p)
+        for j in range(2):
+            low = min(low, p[1] + rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * j))[1])
+    return low
+
+
+@njit(cache=True)
 def _solve_z(rf, ri, st, t, z, tracked, seen, out):
     """Solve one frame from what the filter gives, ``z (N_Z,)`` (:func:`_measure`'s layout).
     Returns ``(True, t, tracked, hips height)``; the hips' place goes to ``S_HIPS_XZ``."""
     X = z[:Z_ROOT].copy().reshape((L.COUNT, 3))
     y = _solve_input(rf, ri, st, t, X, tracked, seen, out)
     _place(rf, ri, st, t, tracked, z)
+    if ri[I_WORLD] and ri[I_GROUNDING] and tracked and math.isfinite(z[Z_ROOT]):
+        # Never below the floor: the landmarks' lowest foot is on it, but the avatar's own legs
+        # (other proportions) may reach lower; then the hips rise instead.
+        y = max(y, rf[F_GROUND_OFFSET] - _lowest_sole(rf, ri, out))
+        if ri[I_FOOT_LOCK]:
+            hips = (st[S_HIPS_XZ], y, st[S_HIPS_XZ + 1])
+            dt = t - st[S_T_FOOT]
+            st[S_T_FOOT] = t
+            # Each foot's height above the floor as the person's landmarks show it (their lowest sole
+            # point on it, as the grounding has it; up is −y), on the avatar's scale: the avatar's
+            # own legs (a wider pelvis, other lengths) may hold a planted foot a few cm up.
+            n = st[S_LEG_N]
+            scale = rf[F_LEG_CHAIN] / max(st[S_LEG_SUM] / n, 1e-6) if n > 0.0 else 1.0
+            up = np.empty(4)
+            for j in range(4):
+                up[j] = -X[ri[I_FOOT_VIS + j], 1] if seen[ri[I_FOOT_VIS + j]] else -math.inf
+            lowest = max(up[0], up[1], up[2], up[3])
+            for j in range(4):
+                lowest = min(lowest, up[j]) if up[j] > -math.inf else lowest
+            for k in range(2):
+                h = max(up[2 * k], up[2 * k + 1])
+                person = (min(up[2 * k], up[2 * k + 1]) - lowest) * scale if h > -math.inf else math.inf
+                if not (up[2 * k] > -math.inf and up[2 * k + 1] > -math.inf):
+                    person = math.inf     # (a foot not seen whole: never planted by it)
+                _foot_lock(rf, ri, st, k, t, hips, dt, person, out)
+            y = max(y, rf[F_GROUND_OFFSET] - _lowest_sole(rf, ri, out))
     return True, t, tracked, y
+
+
+@njit(cache=True)
+def _foot_lock(rf, ri, st, k, t, hips, dt, person, out):
+    """Leg ``k`` (0 left, 1 right): contact in or out (``CONTACT_*``), and while planted the foot
+    held where it landed: the knee's hinge angle set for the hip → ankle distance (law of cosines),
+    then the thigh swung (smallest rotation) to point the ankle at its anchor, so the knee stays in
+    its hinge plane; the foot keeps its world orientation. ``hips``: the hips bone's position,
+    ``person``: the foot's height above the floor as the landmarks show it (metres, the avatar's
+    scale; the contact's height is the lower of that and the avatar's own), ``out (B, 4)`` the
+    local rotations, changed in place."""
+    b = I_LIMB_BONES + 3 * (k + 2)
+    iu, il, iff = ri[b], ri[b + 1], ri[b + 2]
+    qh = _q4(out[0], 0)
+    q_up = mul_parts(qh, _q4(out[iu], 0))
+    q_low = mul_parts(q_up, _q4(out[il], 0))
+    q_foot = mul_parts(q_low, _q4(out[iff], 0))
+    o = F_LEG_REST + 9 * k
+    hip = _axpy(1.0, rotate_parts(qh, _v3(rf, o)), hips)
+    knee = _axpy(1.0, rotate_parts(q_up, _v3(rf, o + 3)), hip)
+    ankle = _axpy(1.0, rotate_parts(q_low, _v3(rf, o + 6)), knee)
+    sole = math.inf
+    jlow = 0
+    for j in range(2):
+        y = ankle[1] + rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * j))[1]
+        if y < sole:
+            sole, jlow = y, j
+    height = min(sole - rf[F_GROUND_OFFSET], person)
+    f = S_FOOT + FOOT_LEN * k
+    fresh = dt > 0.0 and dt < 0.25      # (after a gap there is no speed to judge by: start again)
+    kk = int(st[f + FOOT_K]) if fresh else 0
+    speed = math.inf
+    for back in range(1, min(kk, FOOT_RING - 1) + 1):
+        r = f + FOOT_PAST + 4 * ((kk - back) % FOOT_RING)
+        span = t - st[r]
+        if span > FOOT_SPAN_MAX_S:
+            break
+        if span >= FOOT_SPAN_S:
+            d = _axpy(-1.0, (st[r + 1], st[r + 2], st[r + 3]), ankle)
+            speed = math.sqrt(_dot(d, d)) / span
+            break
+    r = f + FOOT_PAST + 4 * (kk % FOOT_RING)
+    st[r] = t
+    _put3(st, r + 1, ankle)
+    st[f + FOOT_K] = kk + 1
+    fresh = speed < math.inf
+    # The point that touched, where the foot is now (its world orientation as solved).
+    off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * int(st[f + FOOT_J])))
+    if st[f + FOOT_LOCKED] > 0.0:
+        a = _axpy(-1.0, _v3(st, f + FOOT_ANCHOR), _axpy(1.0, off, ankle))
+        if not fresh or speed > CONTACT_OUT_SPEED or height > CONTACT_OUT_M or math.sqrt(_dot(a, a)) > CONTACT_DRIFT_M:
+            st[f + FOOT_LOCKED] = 0.0
+    elif fresh and height < CONTACT_IN_M and speed < CONTACT_IN_SPEED:
+        st[f + FOOT_LOCKED] = 1.0
+        st[f + FOOT_J] = jlow
+        off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * jlow))
+        _put3(st, f + FOOT_ANCHOR, _axpy(1.0, off, ankle))
+    step = max(dt, 0.0) / FOOT_BLEND_S if fresh else 1.0
+    w = st[f + FOOT_W]
+    w = min(w + step, 1.0) if st[f + FOOT_LOCKED] > 0.0 else max(w - step, 0.0)
+    st[f + FOOT_W] = w
+    if w <= 0.0:
+        return
+    ease = w * w * (3.0 - 2.0 * w)
+    # The ankle where it puts the touching point on its anchor, the foot turned as solved.
+    anchor = _axpy(-1.0, off, _v3(st, f + FOOT_ANCHOR))
+    target = _axpy(ease, _axpy(-1.0, ankle, anchor), ankle)
+    # The knee: its hinge angle for the distance hip → target.
+    la = math.sqrt(_dot(_v3(rf, o + 3), _v3(rf, o + 3)))
+    lb = math.sqrt(_dot(_v3(rf, o + 6), _v3(rf, o + 6)))
+    d0v = _axpy(-1.0, hip, ankle)
+    d1v = _axpy(-1.0, hip, target)
+    d0 = math.sqrt(_dot(d0v, d0v))
+    lo, hi = abs(la - lb) + 1e-4, la + lb - 1e-4
+    d1 = min(max(math.sqrt(_dot(d1v, d1v)), lo), hi)
+    d0 = min(max(d0, lo), hi)
+    inner0 = math.acos(min(1.0, max(-1.0, (la * la + lb * lb - d0 * d0) / (2.0 * la * lb))))
+    inner1 = math.acos(min(1.0, max(-1.0, (la * la + lb * lb - d1 * d1) / (2.0 * la * lb))))
+    h = _v3(rf, F_LIMB_HINGE + 3 * (k + 2))
+    ql = _q4(out[il], 0)
+    phi = 2.0 * math.atan2(_dot((ql[0], ql[1], ql[2]), h), ql[3]) - (inner1 - inner0)
+    phi = min(max(phi, 0.0), rf[F_LIMB_MAX + k + 2])
+    s_, c_ = math.sin(0.5 * phi), math.cos(0.5 * phi)
+    ql = (h[0] * s_, h[1] * s_, h[2] * s_, c_)
+    q_low = mul_parts(q_up, ql)
+    ankle1 = _axpy(1.0, rotate_parts(q_low, _v3(rf, o + 6)), knee)
+    # The thigh: the smallest turn taking the new ankle to the target.
+    u, _ = _unit_len(_axpy(-1.0, hip, ankle1))
+    v, _ = _unit_len(d1v)
+    ax = _cross(u, v)
+    c = _dot(u, v)
+    sw = (ax[0], ax[1], ax[2], 1.0 + c)
+    n = math.sqrt(sw[0] * sw[0] + sw[1] * sw[1] + sw[2] * sw[2] + sw[3] * sw[3])
+    if 1.0 + c < 1e-6 or n < 1e-12:
+        return
+    sw = (sw[0] / n, sw[1] / n, sw[2] / n, sw[3] / n)
+    q_up = mul_parts(sw, q_up)
+    q_low = mul_parts(q_up, ql)
+    _put4(out[iu], 0, _sign_like(conj_mul_parts(qh, q_up), _q4(out[iu], 0)))
+    _put4(out[il], 0, _sign_like(ql, _q4(out[il], 0)))
+    _put4(out[iff], 0, _sign_like(conj_mul_parts(q_low, q_foot), _q4(out[iff], 0)))
+
+
+@njit(cache=True)
+def _sign_like(q, ref):
+    """``q`` or ``−q``, whichever is nearer ``ref`` (sign continuity)."""
+    if q[0] * ref[0] + q[1] * ref[1] + q[2] * ref[2] + q[3] * ref[3] < 0.0:
+        return (-q[0], -q[1], -q[2], -q[3])
+    return q
 
 
 @njit(cache=True)
@@ -1011,7 +1188,14 @@ def _build_rig(skel: Skeleton, cfg: SolverConfig) -> _Rig:
     ri[I_WORLD] = int(cfg.root_motion)
     ri[I_ABSOLUTE] = int(cfg.root == "absolute")
     ri[I_TILT_HELD] = 0
+    ri[I_FOOT_LOCK] = int(cfg.foot_lock)
     ri[I_FIT:I_FIT + N_FIT] = camera.FIT_POINTS
+    for k, (s, *_rest) in enumerate(_LIMBS[2:]):
+        up, low, foot = ix[s + "UpperLeg"], ix[s + "LowerLeg"], ix[s + "Foot"]
+        rf[F_LEG_REST + 9 * k:F_LEG_REST + 9 * k + 9] = np.concatenate(
+            (skel.rest[up] - skel.rest[0], skel.rest[low] - skel.rest[up], skel.rest[foot] - skel.rest[low]))
+        for j, m in enumerate(_FEET[2 * k:2 * k + 2]):
+            rf[F_SOLE_REST + 6 * k + 3 * j:F_SOLE_REST + 6 * k + 3 * j + 3] = mk[m] - skel.rest[foot]
     # Visibility gates: which landmarks must be seen for each bone's rotation to count.
     trunk = [L.LEFT_HIP, L.RIGHT_HIP, L.LEFT_SHOULDER, L.RIGHT_SHOULDER]
     face = [L.LEFT_EAR, L.RIGHT_EAR, L.NOSE, L.LEFT_EYE, L.RIGHT_EYE]

@@ -1,8 +1,9 @@
 """The avatar in the world (issue 17): the camera's tilt taken out of the pose, the hips moving over the
-floor in metres. Ground truth: CMU 01_01 (a walk across the room, 3.7 m toward the camera) and the
+floor in metres, planted feet held. Ground truth: CMU 01_01 (a walk across the room, 3.7 m toward the camera) and the
 mocapbank clip (in place, crouching) seen through a pinhole camera 1 m high, pitched down 0°, 20°
 and 35°, with MediaPipe-level noise (tests/world_eval.py). The bars are the issue's: whole-body lean
-median ≤ 4°, root horizontal median ≤ 3 cm after the first frame's offset, drift ≤ 5 cm."""
+median ≤ 4°, root horizontal median ≤ 3 cm after the first frame's offset, drift ≤ 5 cm; feet sliding
+during true contacts median ≤ 3 cm, p95 ≤ 10 cm (offline), never more than 2 cm below the floor."""
 from __future__ import annotations
 
 import dataclasses
@@ -45,6 +46,14 @@ def test_lean_and_root(skel, clip, pitch, mode):
     assert s["up.med"] <= 4.0, s
     assert s["root.med"] <= 0.03 and s["drift"] <= 0.05, s
     assert tilts[-1]["source"] == "floor"
+    # Feet: none below the floor; planted ones held (on this robot, whose pelvis is 0.5 m wide,
+    # a little less well than on human proportions: see test_feet_stay_planted). Live on mocapbank
+    # the left toe is planted for the whole clip from its first frame: the lock judges a foot's speed
+    # over 0.25 s and the tilt settles meanwhile, so that one contact slides (measured 9 cm).
+    assert s["sink.max"] <= 0.02, s
+    if not live or clip == "cmu_01_01":
+        assert s["slide.med"] <= (0.03 if not live else 0.045) and s["slide.p95"] <= 0.13, s
+    assert today["slide.med"] > 0.05, today
     if pitch == 0.0:
         # A level camera: within a degree of today's (which knows it is level). The estimate sees
         # the floor the soles show, and in this marker model CMU's left toe stands 0.8 cm higher
@@ -196,3 +205,21 @@ def test_bad_camera_settings_are_refused():
             SolverConfig(**kw)
     with pytest.raises(ValueError):
         Solver(default_skeleton()).solve(LandmarkFrame(0.0, np.zeros((33, 5)), np.zeros((5, 3))))
+
+
+@pytest.mark.parametrize("clip", CLIPS)
+def test_feet_stay_planted(clip):
+    """The issue's bars on human proportions (the default skeleton), offline: slide during true
+    contacts median ≤ 3 cm, p95 ≤ 10 cm, never below the floor."""
+    s, _, _ = _run(default_skeleton(), clip, 20.0, SolverConfig(smoothing="offline"), False)
+    assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10 and s["sink.max"] <= 0.02, s
+
+
+def test_foot_lock_holds_planted_feet():
+    """The same walk without the lock slides more (live, where the filter smooths least): the lock
+    is what holds the feet."""
+    skel = default_skeleton()
+    on, _, _ = _run(skel, "cmu_01_01", 20.0, SolverConfig(), True)
+    off, _, _ = _run(skel, "cmu_01_01", 20.0, SolverConfig(foot_lock=False), True)
+    assert on["slide.med"] < 0.8 * off["slide.med"], (on, off)
+    assert on["sink.max"] <= 0.02 and off["sink.max"] <= 0.02       # (the hips rise either way)
