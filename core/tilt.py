@@ -146,6 +146,11 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
     for j in range(T_W, T_W + 14):          # floor and body evidence
         st[o + j] *= keep
     ux, uy, uz = st[o + T_UP], st[o + T_UP + 1], st[o + T_UP + 2]
+    # The floor as the evidence so far has it (one 3 × 3 eigen-solve a frame: it serves both the
+    # low-point test and this frame's estimate, which thus lags the evidence by a frame).
+    ref = (ux, uy, uz) if st[o + T_HAVE] > 0.0 else (0.0, -1.0, 0.0)
+    fx, fy, fz = _floor_normal(st, o, ref[0], ref[1], ref[2])
+    have_floor = fx != 0.0 or fy != 0.0 or fz != 0.0
     # --- the floor: still, low sole points.
     k = int(st[o + T_RING_K])
     row = o + T_RING + (k % RING) * _RING_ROW
@@ -157,8 +162,6 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
     st[o + T_RING_K] = k + 1
     if have_soles:
         # The floor's height along up: from the evidence if any, else the lowest sole point now.
-        fx, fy, fz = _floor_normal(st, o, ux, uy, uz)
-        have_floor = fx != 0.0 or fy != 0.0 or fz != 0.0
         if have_floor:
             w = st[o + T_W]
             floor_h = (fx * st[o + T_W + 1] + fy * st[o + T_W + 2] + fz * st[o + T_W + 3]) / w
@@ -207,10 +210,9 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
         st[o + T_BODY + 2] += body[1]
         st[o + T_BODY + 3] += body[2]
     # --- the estimate: the floor if it has enough, else the body, else none.
-    ref = (ux, uy, uz) if st[o + T_HAVE] > 0.0 else (0.0, -1.0, 0.0)
-    ex, ey, ez = _floor_normal(st, o, ref[0], ref[1], ref[2])
+    ex, ey, ez = fx, fy, fz
     src = SRC_FLOOR
-    if ex == 0.0 and ey == 0.0 and ez == 0.0:
+    if not have_floor:
         src = SRC_NONE
         if st[o + T_BODY] >= MIN_BODY_FRAMES:
             ex, ey, ez = _unit(st[o + T_BODY + 1], st[o + T_BODY + 2], st[o + T_BODY + 3])
