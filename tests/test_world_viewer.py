@@ -11,10 +11,13 @@ from posebridge.protocols.pose_file import PoseHeader
 from posebridge.protocols.vrm import load_avatar
 from posebridge.protocols.ws_messages import hello_message
 from posebridge.ws_server import WsServer
-from test_viewer import VRM1, Page, browser  # noqa: F401  (browser: the fixture; skips without chromium)
+import test_viewer  # (skips this module too where chromium is missing)
+from test_viewer import VRM1, Page
+
+browser = test_viewer.browser     # the module's headless Chromium fixture
 
 
-def test_the_avatar_walks_over_the_floor(browser):  # noqa: F811
+def test_the_avatar_walks_over_the_floor(browser):
     skel = load_avatar(VRM1).skeleton
     rest = skel.rest[skel.index["hips"]].copy()
     hello = hello_message(PoseHeader(avatar=VRM1.name))
