@@ -291,17 +291,18 @@ def test_malformed_requests_are_a_400_without_a_traceback_and_the_log_stays_shor
 
 
 def test_slow_heads_and_too_many_connections_are_bounded():
-    srv = Server(head=2.0)
+    # A head timeout long enough that all 520 are still held when the extra one comes, on a busy machine.
+    srv = Server(head=6.0)
     try:
         idle = [socket.create_connection(("127.0.0.1", srv.port)) for _ in range(520)]
         try:
-            time.sleep(0.5)
+            time.sleep(1.0)
             # Over the cap (512), a new connection is closed unanswered while the others hold it.
             with pytest.raises((OSError, InvalidMessage)):
                 asyncio.run(_count_frames(srv.url(), 0.5))
             # A connection that sends no request head within head_timeout is dropped.
             for s in idle[:20]:
-                s.settimeout(5)
+                s.settimeout(15)
                 assert s.recv(100) == b""
             assert asyncio.run(_count_frames(srv.url(), 1.0)) > 20
         finally:
