@@ -46,7 +46,9 @@ def run_pool(tasks: list[Task], options: dict, workers: int, on_result: Callable
              threads: int | None = 1) -> None:
     """Convert ``tasks`` on ``workers`` processes; ``on_result`` gets each result as it ends (in
     the parent). KeyboardInterrupt propagates once the workers are ended."""
-    ctx = multiprocessing.get_context()
+    # Fresh interpreters, not forks: forked workers ran 1.5-2x slower per frame here (the parent's
+    # OpenCV and onnxruntime state comes along), and spawn is what macOS and Windows have anyway.
+    ctx = multiprocessing.get_context("spawn")
     pool = ctx.Pool(max(1, workers), initializer=_init, initargs=(options, threads))
     try:
         results: Iterable[dict] = pool.imap_unordered(_convert, tasks, chunksize=1)

@@ -15,6 +15,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from posebridge.errors import UserError
 from posebridge.protocols import FormatError
 
@@ -35,17 +37,27 @@ class Task:
 
 class Worker:
     """Converts task after task with one set of estimators (``threads`` intra-op threads each, 1 in
-    a pool of N) and one solver. ``options``: ``posebridge convert``'s parsed options, as a dict."""
+    a pool of N: their onnxruntime sessions are what is worth building once) and the solver's
+    compiled step, loaded once per process (a Solver for each input costs a millisecond and keeps
+    no state of the last one). ``options``: ``posebridge convert``'s parsed options, as a dict."""
 
     def __init__(self, options: dict, threads: int | None = 1):
         from posebridge.avatars import resolve
         from posebridge.convert import EstimatorCache, solver_config
         from posebridge.core.solver import Solver
+        from posebridge.core.skeleton import default_skeleton
+        import cv2
         self.args = argparse.Namespace(**options)
         if self.args.threads is None:
             self.args.threads = threads
+        if self.args.threads == 1:
+            # One core per worker: OpenCV's own decoding threads would only compete with the
+            # other workers (measured: 17 ms per frame with one, 19 with its default).
+            cv2.setNumThreads(1)
         self.skel, self.avatar = resolve(self.args.avatar)
-        self.solver = Solver(self.skel, solver_config(self.args))
+        solver_config(self.args)                                   # bad settings fail here, once
+        # Load (or compile) the solver's step now, not inside the first input's timing.
+        Solver(default_skeleton()).solve_rows(np.zeros(1), np.zeros((1, 33, 5)))
         self.estimators = EstimatorCache(self.args.threads, self.args.provider)
         self.who = f"{socket.gethostname()}:{os.getpid()}"
 
@@ -62,7 +74,7 @@ class Worker:
             for out in task.outputs:
                 Path(out).parent.mkdir(parents=True, exist_ok=True)
             done = convert_input(task.path, list(task.outputs), self.args, self.skel, self.avatar, progress,
-                                 estimators=self.estimators, solver=self.solver, require_person=True)
+                                 estimators=self.estimators, require_person=True)
             result.update(frames=done.frames, video_seconds=round(done.seconds, 3))
             if done.inference:
                 # The inference stage: decoding and the estimator, frame by frame.

@@ -312,14 +312,14 @@ def _no_person(inp: str, n: int) -> UserError:
 
 
 def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: Skeleton, avatar,
-                  progress: Progress, *, estimators: EstimatorCache | None = None, solver: Solver | None = None,
+                  progress: Progress, *, estimators: EstimatorCache | None = None,
                   require_person: bool = False) -> Converted:
     """Convert one input (a file checked by the caller) into each of ``outputs``, whose suffixes
     name their types (``OUTPUTS``), with ``args``' conversion options; what ``posebridge convert``
     and each batch worker run, so both write the same bytes. Inference runs once for all pose-level
     outputs; a ``.landmarks.jsonl`` beside them, with smoothing on, takes a pass of its own (its
-    frames keep the estimator's filter, the solver's input does not). ``estimators``/``solver``:
-    built once and reused (a batch worker's); None builds them here. ``require_person``: an input
+    frames keep the estimator's filter, the solver's input does not). ``estimators``: built once
+    and reused (a batch worker's); None builds them here. ``require_person``: an input
     with a person in none of its frames is a UserError, and nothing is written. Each output is
     written whole under a temporary name first. UserError (one line) for a bad input."""
     kinds = [_suffix(o, OUTPUTS) for o in outputs]
@@ -380,10 +380,9 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
     if pose_outs:
         # The whole clip as arrays: the solver's batch path, then the bulk writers.
         progress.stage(f"solving {_frames(len(lm))}")
-        if solver is None:
-            solver = Solver(skel, cfg)
-        else:
-            solver.reset()       # a reused solver keeps the last clip's state otherwise (its outputs would differ)
+        # A new solver for every input, also in a batch worker: it costs a millisecond (the compiled
+        # step is loaded once per process), and no state of the last clip (image size, tilt) can leak.
+        solver = Solver(skel, cfg)
         if size is not None:
             solver.set_image_size(*size)
         local, hips, solved = solver.solve_rows(lm.t, lm.world, lm.tracked, image_rows(lm))
