@@ -341,6 +341,7 @@ def test_sigint_under_attack_stops_within_a_second(big_avatar, tmp_path):
             s.close()
     finally:
         p.kill()
+    print(f"\nSIGINT with 100 non-reading and 50 head-less clients: stopped in {took:.2f} s")
     assert p.returncode == 0, err
     assert took < 1.5, took
     assert out.stat().st_size > 1000 and "Traceback" not in err
