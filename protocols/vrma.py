@@ -39,6 +39,8 @@ class Tracks:
     hips: np.ndarray
 
 
+#: Hips positions beyond this many metres from the origin are no recording of a person.
+MAX_HIPS_M = 1e6
 #: Resampling bounds: a gap between two poses longer than this (seconds) is not filled with
 #: frames (an error, or held: see ``pose_tracks``) …
 MAX_GAP_S = 60.0
@@ -81,6 +83,8 @@ def pose_tracks(poses: list[Pose], skeleton: Skeleton, fps: float | None = None,
         hips[i] = p.hips_position
     if not (np.all(np.isfinite(rot)) and np.all(np.isfinite(hips))):
         raise FormatError("poses contain NaN or infinite rotations or positions")
+    if np.any(np.abs(hips) > MAX_HIPS_M):   # float32 (glTF) would make them infinite long before
+        raise FormatError(f"poses place the hips more than {MAX_HIPS_M:g} m from the origin")
     if np.any(np.linalg.norm(rot, axis=-1) < 1e-6):
         raise FormatError("poses contain a zero-length rotation quaternion")
     keep = _increasing_float32(times)

@@ -467,3 +467,54 @@ def test_a_file_of_bad_lines_gives_a_bounded_report_and_a_short_log(tmp_path):
         assert rep.lines(path, limit=20)[-1].endswith("skipped 199980 more bad lines")
     rc, lines, _, _ = cli(["run", "--source", path.name, "--no-vmc", "--no-ws", "--duration", "1"], tmp_path)
     assert rc == 0 and len(lines) < 30, lines[:30]
+
+
+def test_a_pose_file_with_absurd_hips_is_one_line_not_an_infinite_key(tmp_path):
+    from posebridge.core.bones import POSE_MINIMUM
+    head = '{"format": "posebridge.pose", "version": 1}'
+    lines = [head]
+    for i in range(5):
+        lines.append(json.dumps({"t": i / 30, "tracked": True, "hips_position": [0.0, 1e200 if i == 2 else 1.0, 0.0],
+                                 "rotations": {b: [0, 0, 0, 1] for b in POSE_MINIMUM}}))
+    (tmp_path / "h.pose.jsonl").write_text("\n".join(lines) + "\n")
+    for out in ("h.vrma", "h.bvh"):
+        rc, err, _, _ = cli(["convert", "h.pose.jsonl", "-o", out], tmp_path)
+        one_line_error(rc, err, "hips more than")
+
+
+def test_the_solver_stays_finite_and_recovers_after_absurd_frames():
+    """The real live solver fed absurd frames: every pose finite (numpy warnings are errors here),
+    and the frames after them tracked again."""
+    import warnings
+    from posebridge.core.landmarks import LandmarkFrame
+    from posebridge.core.skeleton import default_skeleton
+    from posebridge.core.solver import Solver, SolverConfig
+    from posebridge.protocols.landmarks_file import read_landmark_file
+    _, frames = read_landmark_file(SAMPLE)
+    cases = {
+        "coordinate 1e200": lambda i, t, w: (t, _scaled(w, 3, 1e200) if i == 40 else w),
+        "coordinate 9.9 m": lambda i, t, w: (t, w * 9.9 if i == 40 else w),
+        "a NaN row": lambda i, t, w: (t, _scaled(w, 3, np.nan) if i == 40 else w),
+        "t jumps 1e10 s": lambda i, t, w: (t + (1e10 if i >= 40 else 0), w),
+        "t jumps to 1e300": lambda i, t, w: (1e300 + i * 1e290 if i >= 40 else t, w),
+        "t steps back to -1e300": lambda i, t, w: (-1e300 if i == 40 else t, w),
+        "t 1e-300 apart": lambda i, t, w: (i * 1e-300, w),
+    }
+    for name, change in cases.items():
+        solver = Solver(default_skeleton(), SolverConfig(smoothing="live"))
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            poses = []
+            for i, f in enumerate(frames[:100]):
+                t, w = change(i, f.t, f.world)
+                p = solver.solve(LandmarkFrame(t, w, f.image))
+                if p is not None:
+                    poses.append(p)
+        assert all(np.isfinite(p.rotations).all() and np.isfinite(p.hips_position).all() for p in poses), name
+        assert all(p.tracked for p in poses[50:]), name
+
+
+def _scaled(w: np.ndarray, row: int, value: float) -> np.ndarray:
+    w = w.copy()
+    w[row, 0] = value
+    return w
