@@ -44,6 +44,7 @@ import numpy as np
 
 from posebridge.core.landmarks import COUNT, LandmarkFrame
 from posebridge.core.pose import Pose
+from posebridge.ratelog import RateLog
 from posebridge.telemetry import Telemetry
 
 log = logging.getLogger("posebridge.pipeline")
@@ -183,26 +184,6 @@ class PipelineConfig:
     give_up_s: float | None = None
 
 
-class _RateLog:
-    """Logs the first occurrence of a kind of problem, then at most once per ``period`` seconds."""
-
-    def __init__(self, period: float = 5.0):
-        self.period = period
-        self._last: dict[str, float] = {}
-        self._suppressed: dict[str, int] = {}
-        self._lock = threading.Lock()
-
-    def warn(self, key: str, msg: str, *args) -> None:
-        now = time.monotonic()
-        with self._lock:
-            if now - self._last.get(key, -1e9) < self.period:
-                self._suppressed[key] = self._suppressed.get(key, 0) + 1
-                return
-            n = self._suppressed.pop(key, 0)
-            self._last[key] = now
-        log.warning(msg + (f" (and {n} more like it)" if n else ""), *args)
-
-
 def valid_image(img: Any) -> bool:
     return isinstance(img, np.ndarray) and img.dtype == np.uint8 and img.ndim in (2, 3) and img.size > 0 \
         and (img.ndim == 2 or img.shape[2] in (1, 3, 4))
@@ -265,7 +246,7 @@ class Pipeline:
         self._landmarks: LatestSlot[Item] = LatestSlot(lambda: tel.count("dropped_solve"), self.config.solve_backlog)
         self._poses: LatestSlot[Item] = LatestSlot(lambda: tel.count("dropped_send"))
         self._rec_q: queue.Queue = queue.Queue()
-        self._rate = _RateLog()
+        self._rate = RateLog(log)
         self._threads: list[threading.Thread] = []
         self._rec_thread: threading.Thread | None = None
         self._t0 = time.perf_counter()

@@ -9,14 +9,12 @@
   ``?token=…``, or the cookie the viewer page sets when it is opened with the token (its module
   and style files are fetched without a query string).
 - :class:`Outbox`: one client's queue of encoded frames, latest frame wins.
-- :class:`RepeatLimiter`: the same log line at most once a period, then one line with a count.
 
 Everything here is pure: strings in, decisions out.
 """
 from __future__ import annotations
 
 import hmac
-import time
 from collections import deque
 from dataclasses import dataclass, field
 from http import HTTPStatus
@@ -220,27 +218,3 @@ class Outbox:
             self.queue.popleft()
             self.dropped += 1
         self.queue.append(text)
-
-
-class RepeatLimiter:
-    """Lets a given message through at most once per ``period`` seconds; the next one that passes
-    says how many were held back (``"… (and 41 more like it)"``). ``clock`` is injectable for tests."""
-
-    def __init__(self, period: float = 10.0, clock=time.monotonic, max_keys: int = 256):
-        self.period, self.clock, self.max_keys = period, clock, max_keys
-        self._last: dict[str, float] = {}
-        self._held: dict[str, int] = {}
-
-    def __call__(self, key: str) -> str | None:
-        """None: hold this one back; otherwise the suffix to log with it ("" or the count)."""
-        now = self.clock()
-        last = self._last.get(key)
-        if last is not None and now - last < self.period:
-            self._held[key] = self._held.get(key, 0) + 1
-            return None
-        if len(self._last) >= self.max_keys and key not in self._last:
-            self._last.clear()   # bounded: a flood of distinct messages cannot grow this
-            self._held.clear()
-        self._last[key] = now
-        n = self._held.pop(key, 0)
-        return f" (and {n} more like it in the last {now - last:.0f} s)" if n and last is not None else ""

@@ -48,7 +48,8 @@ from websockets.server import ServerProtocol
 from posebridge.errors import UserError
 from posebridge.core.pose import Pose
 from posebridge.protocols import ws_messages
-from posebridge.ws_policy import Outbox, Policy, RepeatLimiter
+from posebridge.ratelog import RateLog
+from posebridge.ws_policy import Outbox, Policy
 
 log = logging.getLogger("posebridge.ws")
 
@@ -189,7 +190,7 @@ class WsServer:
         self.published = 0
         self.refused = 0
         self._file_responses = 0
-        self._repeat = RepeatLimiter()
+        self._rate = RateLog(log, period=10.0)
         self._loop: asyncio.AbstractEventLoop | None = None
         self._server: asyncio.Server | None = None
         self._thread: threading.Thread | None = None
@@ -350,11 +351,8 @@ class WsServer:
 
     def _note(self, level: int, msg: str, *args) -> None:
         """Log, at most once per period for each distinct line (the next says how many were held)."""
-        line = msg % args if args else msg
-        key = line if level >= logging.WARNING else msg   # routine lines: one per kind, not per peer
-        suffix = self._repeat(key)
-        if suffix is not None:
-            log.log(level, "%s%s", line, suffix)
+        key = (msg % args if args else msg) if level >= logging.WARNING else msg   # routine: one per kind
+        self._rate.log(level, key, msg, *args)
 
     # -- connections ------------------------------------------------------------------------
     async def _connection(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:

@@ -24,7 +24,8 @@ import pytest
 from websockets.asyncio.client import connect
 from websockets.exceptions import InvalidMessage, InvalidStatus
 
-from posebridge.ws_policy import Policy, RepeatLimiter
+from posebridge.ratelog import RateLog
+from posebridge.ws_policy import Policy
 
 ROOT = Path(__file__).resolve().parents[1]
 THREE = "/vendor/three/build/three.core.js"
@@ -377,15 +378,26 @@ def test_policy_host_origin_and_token_rules():
     assert wide.decide("GET", "/viewer/viewer.js", {"host": "x", "cookie": "posebridge_token_8766=t"}).status == 403
 
 
-def test_repeat_limiter_says_how_many_it_held():
+def test_repeated_log_lines_are_one_line_with_a_count():
+    import logging
+    got = []
+
+    class Keep(logging.Handler):
+        def emit(self, record):
+            got.append(record.getMessage())
+    logger = logging.getLogger("posebridge.test_ratelog")
+    logger.propagate = False
+    logger.addHandler(Keep())
     now = [0.0]
-    lim = RepeatLimiter(period=10, clock=lambda: now[0])
-    assert lim("a") == ""
-    assert [lim("a") for _ in range(5)] == [None] * 5
-    assert lim("b") == ""
+    rate = RateLog(logger, period=10, clock=lambda: now[0], max_keys=4)
+    assert rate.warn("a", "bad %s", "x") and not any(rate.warn("a", "bad %s", "x") for _ in range(5))
+    assert rate.warn("b", "other")
     now[0] = 11.0
-    assert lim("a") == " (and 5 more like it in the last 11 s)"
-    assert lim("a") is None
+    assert rate.warn("a", "bad %s", "y")
+    assert got == ["bad x", "other", "bad y (and 5 more like it)"]
+    for k in range(100):      # distinct keys: remembered at most max_keys
+        rate.warn(f"k{k}", "k")
+    assert len(rate._last) <= 4
 
 
 def test_allow_origin_from_the_flag_and_the_config_file(tmp_path):
