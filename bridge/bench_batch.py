@@ -73,15 +73,26 @@ def _run(kind: str, paths: list[str], outdir: Path, workers: int) -> dict:
             startup += time.perf_counter() - t1
     else:
         from posebridge.batch_pool import run_pool
+        cpu0 = _children_cpu()
         run_pool(tasks, options, workers, results.append)
     wall = time.perf_counter() - t0
+    # The cores the pool's workers got (their CPU seconds over the wall time): on a machine
+    # others use too, N workers get fewer than N, and the ratio to 1 worker shows it.
+    cores = (_children_cpu() - cpu0) / wall if kind == "pool" else float("nan")
     bad = [r for r in results if r["status"] != "done"]
     if bad:
         raise UserError(f"bench batch: {bad[0]['path']} failed: {bad[0]['error']}")
     inferred = sum(r["inferred"] for r in results)
-    return {"wall": wall, "startup": startup, "video_s": sum(r["video_seconds"] for r in results),
+    return {"wall": wall, "startup": startup, "cores": cores, "video_s": sum(r["video_seconds"] for r in results),
             "frames": sum(r["frames"] for r in results),
             "frame_ms": 1000 * sum(r["inference_s"] for r in results) / inferred if inferred else float("nan")}
+
+
+def _children_cpu() -> float:
+    """CPU seconds (user + system) of this process's ended children."""
+    import resource
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
 
 
 def _single_process_ms(video: str, threads: int | None, frames: int = 150) -> float:
@@ -127,7 +138,7 @@ def main(argv: list[str]) -> int:
     use_ray = not args.no_ray
     if use_ray:
         try:
-            import ray  # noqa: F401
+            import ray  # noqa: F401  (only whether it imports)
         except ImportError:
             print("posebridge bench batch: Ray is not installed (pip install 'posebridge[ray]'): measured without it",
                   file=sys.stderr)
@@ -136,7 +147,8 @@ def main(argv: list[str]) -> int:
         folder = Path(tmp)
         paths = _clips(args.video, folder, args.clips, args.clip_frames)
         print(f"posebridge bench batch: {args.clips} clips x {args.clip_frames} frames cut from "
-              f"{Path(args.video).name}, -> .vrma, {os.cpu_count()} cores")
+              f"{Path(args.video).name}, -> .vrma, {os.cpu_count()} cores, load average "
+              f"{os.getloadavg()[0]:.1f} (other processes take cores from the workers)")
         # Compile the solver's step (numba cache) once, so no run pays for it.
         from posebridge.core.skeleton import default_skeleton
         from posebridge.core.solver import Solver
@@ -150,7 +162,8 @@ def main(argv: list[str]) -> int:
                 out = folder / f"{name.replace(' ', '_')}_{k}"
                 out.mkdir()
                 r = _run(kind, paths, out, n)
-                extra = f", cluster start+stop {r['startup']:.1f} s" if kind == "ray" else ""
+                extra = (f", cluster start+stop {r['startup']:.1f} s" if kind == "ray"
+                         else f", workers busy on {r['cores']:.2f} cores")
                 print(f"{name:<9} {r['wall']:6.1f} s wall{extra}, {r['frames']} frames, {r['video_s']:.0f} video s: "
                       f"{r['video_s'] / r['wall']:6.2f} video s per wall s; in the workers {r['frame_ms']:.1f} "
                       f"ms/frame (decode + inference)", flush=True)
@@ -161,7 +174,8 @@ def main(argv: list[str]) -> int:
     one = runs["pool x1"]
     many = runs[f"pool x{args.workers}"]
     tput = {k: v["video_s"] / v["wall"] for k, v in runs.items()}
-    print(f"pool x{args.workers} / pool x1 = {tput[f'pool x{args.workers}'] / tput['pool x1']:.2f}x")
+    print(f"pool x{args.workers} / pool x1 = {tput[f'pool x{args.workers}'] / tput['pool x1']:.2f}x, "
+          f"with {many['cores'] / one['cores']:.2f}x the cores busy")
     if use_ray:
         r = runs[f"ray x{args.workers}"]
         print(f"ray x{args.workers} / pool x{args.workers} = {tput[f'ray x{args.workers}'] / tput[f'pool x{args.workers}']:.2f} "

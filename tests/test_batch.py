@@ -252,3 +252,22 @@ def test_a_list_file_and_an_output_no_batch_wrote(library, tmp_path):
     assert (out / "squats.bvh").read_text() == "the user's own file"
     proc = batch(str(listing), "-o", str(out), "--to", "bvh", "--overwrite")
     assert "1 converted" in proc.stderr and (out / "squats.bvh").read_text().startswith("HIERARCHY")
+
+
+def test_batch_takes_every_conversion_option_of_convert(capsys):
+    import argparse
+    from posebridge.batch import add_batch_arguments
+    from posebridge.convert import add_convert_arguments
+    conv, bat = argparse.ArgumentParser(), argparse.ArgumentParser()
+    add_convert_arguments(conv)
+    add_batch_arguments(bat)
+    flags = lambda p: {s for a in p._actions for s in a.option_strings}
+    assert flags(conv) - {"-o", "--output"} <= flags(bat)
+    assert {"--to", "--workers", "--ray", "--force", "--outdir"} <= flags(bat)
+
+
+def test_bench_batch_runs_on_the_bundled_clip():
+    proc = subprocess.run([sys.executable, "-m", "posebridge.cli", "bench", "batch", "--clips", "2", "--clip-frames", "6", "--workers", "2",
+                           "--no-ray"], capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert "pool x1 " in proc.stdout and "pool x2 / pool x1 = " in proc.stdout and "bench inference" in proc.stdout
