@@ -9,6 +9,9 @@ from __future__ import annotations
 
 import json
 import os
+import pty
+import re
+import select
 import signal
 import subprocess
 import sys
@@ -186,15 +189,31 @@ def test_ctrl_c_keeps_finished_files_and_lists_the_rest(library, tmp_path):
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "posebridge.cli", "batch", str(src), "-o", str(out), "--to", "vrma,bvh",
            "--workers", "1"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 120
-    # Ctrl+C once the first input is done and the next one has started.
-    while time.monotonic() < deadline and not ((out / "batch.jsonl").exists()
-                                               and "done" in (out / "batch.jsonl").read_text()):
-        time.sleep(0.05)
-    time.sleep(0.3)
+    # On a terminal (a pseudo-terminal here): Ctrl+C once the progress line says one file is done.
+    master, slave = pty.openpty()
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    drawn, deadline = b"", time.monotonic() + 120
+    while time.monotonic() < deadline and b"batch 1/4 files" not in drawn:
+        if select.select([master], [], [], 0.1)[0]:
+            try:
+                drawn += os.read(master, 4096)
+            except OSError:
+                break
     proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
+    proc.wait(timeout=60)
+    while select.select([master], [], [], 0.2)[0]:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        drawn += chunk
+    os.close(master)
+    err = drawn.decode()
+    # The line: files done of the total, frames of the known total, frames per second over all workers.
+    assert re.search(r"batch 1/4 files, 40/160 frames \(25%\), [0-9.]+ fps", err), err
     assert proc.returncode == 130, err
     assert "Traceback" not in err and "interrupted" in err
     entries = manifest(out)
