@@ -277,6 +277,8 @@ def _convert(args: argparse.Namespace, progress: Progress) -> int:
     inp = args.input
     if not Path(inp).exists() and not inp.startswith("camera:"):
         raise UserError(f"{inp}: no such file or folder")
+    if Path(inp).exists() and not (Path(inp).is_file() or Path(inp).is_dir()):   # /dev/zero, a FIFO
+        raise UserError(f"{inp}: not a regular file (a device, pipe or socket)")
     check_output(args.output, "-o", {"INPUT": inp, "--avatar": args.avatar}, overwrite=args.overwrite)
     skel, avatar = resolve(args.avatar)
     done = convert_input(inp, [args.output], args, skel, avatar, progress)

@@ -179,6 +179,8 @@ def choose_source(s: cfgmod.RunSettings):
                                       f"{', looping' if s.loop else ''}{f', speed {s.speed:g}' if s.speed != 1 else ''})")
     if not Path(spec).exists():
         raise UserError(f"--source {spec}: no such file or folder")
+    if not (Path(spec).is_file() or Path(spec).is_dir()):   # /dev/zero, a FIFO: never read
+        raise UserError(f"--source {spec}: not a regular file (a device, pipe or socket)")
     image = src.ImageSource(spec, s.fps)
     est = _estimator(s, spec)
     try:

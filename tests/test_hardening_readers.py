@@ -111,6 +111,9 @@ def test_devices_and_fifos_are_refused_before_reading(tmp_path):
         (tmp_path / name).symlink_to("/dev/zero")
     os.mkfifo(tmp_path / "f.landmarks.jsonl")
     for args, needle in ((["convert", "z.landmarks.jsonl", "-o", "a.vrma"], "not a regular file"),
+                         (["convert", "/dev/zero", "-o", "a.vrma"], "not a regular file"),
+                         (["run", "--source", "/dev/zero", "--no-vmc", "--no-ws", "--duration", "1"],
+                          "not a regular file"),
                          (["convert", "f.landmarks.jsonl", "-o", "a.vrma"], "not a regular file"),
                          (["convert", "z.pose.jsonl", "-o", "a.vrma"], "not a regular file"),
                          (["convert", "z.json", "--fps", "30", "-o", "a.vrma"], "not a regular file"),
