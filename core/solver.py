@@ -966,6 +966,13 @@ def _foot_lock(rf, ri, st, k, t, hips, dt, person, out):
     _put4(out[iu], 0, _sign_like(conj_mul_parts(qh, q_up), _q4(out[iu], 0)))
     _put4(out[il], 0, _sign_like(ql, _q4(out[il], 0)))
     _put4(out[iff], 0, _sign_like(conj_mul_parts(q_low, q_foot), _q4(out[iff], 0)))
+    # What is held when the person is lost, and what the next frame's signs follow, is the pose
+    # as output (the lock included), not as solved before it.
+    for i in (iu, il, iff):
+        q = _q4(out[i], 0)
+        if st[S_T_GOOD + i] == t:
+            _put4(st, S_LAST_GOOD + 4 * i, q)
+        _put4(st, S_PREV_OUT + 4 * i, q)
 
 
 @njit(cache=True)
