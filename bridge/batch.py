@@ -125,6 +125,7 @@ def batch_main(args: argparse.Namespace) -> int:
             continue
         tasks.append(Task(i, it.path, tuple(outs)))
 
+    by_index = {t.index: t for t in tasks}
     progress = Progress()
     frames_known = sum(it.frames or 0 for it in items if it.path in {t.path for t in tasks})
     progress.stage(_files_text(tally), total=frames_known or None, counting=True)
@@ -140,7 +141,7 @@ def batch_main(args: argparse.Namespace) -> int:
             tally.inferred += r["inferred"]
             manifest.append(_entry(manifest, r, opts_recorded))
         else:
-            _report_failure(manifest, tally, progress, r, opts_recorded)
+            _report_failure(manifest, tally, progress, r, opts_recorded, claimed=by_index[r["index"]].outputs)
         progress.stage_name = _files_text(tally)
         progress.step(r["frames"])
 
@@ -162,7 +163,8 @@ def batch_main(args: argparse.Namespace) -> int:
             remove_temporaries(t.outputs)
             manifest.append({"path": t.path, "status": "interrupted", "frames": 0, "seconds": 0.0,
                              "video_seconds": 0.0, "outputs": [], "error": "interrupted (Ctrl+C)",
-                             "options": opts_recorded, "worker": None})
+                             "options": opts_recorded, "worker": None,
+                             "claimed": [manifest.relative(o) for o in t.outputs]})
         print(f"posebridge: interrupted: {tally.converted} converted and kept, {len(left)} interrupted "
               f"(listed in {manifest.path}; run the same command again to finish them)", file=sys.stderr)
         return INTERRUPTED_EXIT
@@ -197,7 +199,10 @@ def _entry(manifest: Manifest, r: dict, options: dict) -> dict:
             "error": r["error"], "options": options, "worker": r["worker"]}
 
 
-def _report_failure(manifest: Manifest, tally: _Tally, progress: Progress | None, r: dict, options: dict) -> None:
+def _report_failure(manifest: Manifest, tally: _Tally, progress: Progress | None, r: dict, options: dict,
+                    claimed: tuple[str, ...] = ()) -> None:
+    """Count, print and record a failed input; ``claimed``: the outputs its worker may have left
+    (complete, under their names) before failing, which a later batch may then replace."""
     tally.failed += 1
     error = r["error"] or "failed"
     if progress is not None:
@@ -206,7 +211,8 @@ def _report_failure(manifest: Manifest, tally: _Tally, progress: Progress | None
     print(f"posebridge: failed: {line}", file=sys.stderr)
     manifest.append({"path": r["path"], "status": "failed", "frames": r.get("frames", 0),
                      "seconds": r.get("seconds", 0.0), "video_seconds": 0.0, "outputs": [], "error": error,
-                     "options": options, "worker": r.get("worker")})
+                     "options": options, "worker": r.get("worker"),
+                     "claimed": [manifest.relative(o) for o in claimed]})
 
 
 __all__ = ["add_batch_arguments", "batch_main", "BatchInput"]

@@ -3,7 +3,9 @@
 Each line: ``path`` (the input, absolute), ``status`` ("done", "failed" or "interrupted"), ``frames``,
 ``seconds`` (wall-clock seconds its conversion took), ``video_seconds`` (the clip's length),
 ``outputs`` (paths relative to OUTDIR), ``error`` (one line, or null), ``options`` (the conversion
-settings it was made with), ``worker`` (host:pid) and ``time`` (UTC, ISO 8601). Lines are appended
+settings it was made with), ``worker`` (host:pid), ``time`` (UTC, ISO 8601), and for a failed or
+interrupted input ``claimed``: the outputs it was to write, which its worker may have finished
+(whole: every output is renamed into place complete) before the end, so a later batch may replace them. Lines are appended
 and fsync'd as inputs finish, so a crash or Ctrl+C loses none that were written; the last line for
 a path is the one that counts. A torn last line (power cut mid-write) is ignored on reading.
 """
@@ -36,7 +38,7 @@ class Manifest:
 
     def _note(self, entry: dict) -> None:
         self.latest[entry["path"]] = entry
-        for o in entry.get("outputs") or ():
+        for o in (entry.get("outputs") or []) + (entry.get("claimed") or []):
             self._ours.add(str(self.outdir / o))
 
     def append(self, entry: dict) -> None:

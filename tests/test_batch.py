@@ -181,14 +181,18 @@ def test_ray_local_cluster_gives_the_same(library, convert_outputs, tmp_path):
     assert "0 converted, 4 skipped, 2 failed" in again.stderr, again.stderr
 
 
-def test_ctrl_c_keeps_finished_files_and_lists_the_rest(library, tmp_path):
+@pytest.mark.parametrize("runner", [[], ["--ray"]], ids=["pool", "ray"])
+def test_ctrl_c_keeps_finished_files_and_lists_the_rest(library, tmp_path, runner):
+    if runner:
+        pytest.importorskip("ray", reason="Ray is not installed here (pip install 'posebridge[ray]'); "
+                                          "./dev.sh test installs it")
     src = tmp_path / "long"
     frames = _frames()
     for i in range(4):
         _write_video(src / f"take{i}.mp4", frames[i: i + 40])
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "posebridge.cli", "batch", str(src), "-o", str(out), "--to", "vrma,bvh",
-           "--workers", "1"]
+           "--workers", "1", *runner]
     # On a terminal (a pseudo-terminal here): Ctrl+C once the progress line says one file is done.
     master, slave = pty.openpty()
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=slave)
@@ -290,3 +294,16 @@ def test_bench_batch_runs_on_the_bundled_clip():
                            "--no-ray"], capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert "pool x1 " in proc.stdout and "pool x2 / pool x1 = " in proc.stdout and "bench inference" in proc.stdout
+
+
+def test_ray_missing_is_one_line_naming_the_extra(library, tmp_path):
+    # A `ray` that fails to import, first on the path: as where Ray is not installed.
+    fake = tmp_path / "no_ray" / "ray"
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text("raise ImportError(\"No module named 'ray'\")\n")
+    env = {**os.environ, "PYTHONPATH": f"{fake.parent}{os.pathsep}{os.environ.get('PYTHONPATH', '')}"}
+    proc = subprocess.run([sys.executable, "-m", "posebridge.cli", "batch", str(library), "-o", str(tmp_path / "o"),
+                           "--ray"], capture_output=True, text=True, cwd=ROOT, env=env, timeout=120)
+    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+    assert proc.returncode == 2 and len(lines) == 1 and "pip install 'posebridge[ray]'" in lines[0], proc.stderr
+    assert not (tmp_path / "o" / "batch.jsonl").exists()
