@@ -19,15 +19,17 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from posebridge.batch_inputs import FORMATS, BatchInput, discover, longest_first, parse_formats
+from posebridge.batch_inputs import FORMATS, discover, longest_first, parse_formats
 from posebridge.batch_manifest import MANIFEST_NAME, Manifest
 from posebridge.batch_worker import Task, remove_temporaries
 from posebridge.errors import INTERRUPTED_EXIT, UserError
 from posebridge.progress import Progress, clock_text
 
-#: convert's options that are not conversion settings (batch has its own input, output and
-#: overwrite rules), so they are neither mirrored nor part of a manifest entry's ``options``.
-_NOT_OPTIONS = {"input", "output", "overwrite", "threads", "provider"}
+#: convert's arguments batch has its own kind of (its inputs, OUTDIR, its overwrite rule): not mirrored.
+_OWN = {"input", "output", "overwrite"}
+#: Mirrored settings that change how fast, not what: left out of a manifest entry's ``options``
+#: (a re-run on another machine or with other threads still skips what is done).
+_NOT_RECORDED = {"threads", "provider"}
 
 
 def add_batch_arguments(p: argparse.ArgumentParser) -> None:
@@ -51,7 +53,7 @@ def add_batch_arguments(p: argparse.ArgumentParser) -> None:
     donor = argparse.ArgumentParser(add_help=False)
     add_convert_arguments(donor)
     for action in donor._actions:    # argparse has no public list of a parser's arguments
-        if action.dest in _NOT_OPTIONS - {"threads", "provider"} or not action.option_strings:
+        if action.dest in _OWN or not action.option_strings:
             continue
         p._add_action(action)
 
@@ -61,7 +63,7 @@ def batch_options(args: argparse.Namespace) -> dict:
     from posebridge.convert import add_convert_arguments
     donor = argparse.ArgumentParser(add_help=False)
     add_convert_arguments(donor)
-    names = {a.dest for a in donor._actions if a.option_strings and a.dest != "help"}
+    names = {a.dest for a in donor._actions if a.option_strings and a.dest not in _OWN}
     return {k: getattr(args, k) for k in sorted(names) if hasattr(args, k)}
 
 
@@ -107,7 +109,7 @@ def batch_main(args: argparse.Namespace) -> int:
     outdir.mkdir(parents=True, exist_ok=True)
     manifest = Manifest(outdir)
     options = batch_options(args)
-    opts_recorded = {k: v for k, v in options.items() if k not in _NOT_OPTIONS}
+    opts_recorded = {k: v for k, v in options.items() if k not in _NOT_RECORDED}
 
     tally = _Tally(total=len(items))
     tasks: list[Task] = []
@@ -215,4 +217,4 @@ def _report_failure(manifest: Manifest, tally: _Tally, progress: Progress | None
                      "claimed": [manifest.relative(o) for o in claimed]})
 
 
-__all__ = ["add_batch_arguments", "batch_main", "BatchInput"]
+__all__ = ["add_batch_arguments", "batch_main", "batch_options"]
