@@ -47,6 +47,14 @@ def _batch(argv: list[str]) -> int:
     return batch.batch_main(parser.parse_args(argv))
 
 
+def _calibrate(argv: list[str]) -> int:
+    from posebridge import calibrate
+    parser = _Parser(prog="posebridge calibrate",
+                     description="Have a running 'posebridge run' re-estimate the camera's tilt from the person now.")
+    calibrate.add_calibrate_arguments(parser)
+    return calibrate.calibrate_main(parser.parse_args(argv))
+
+
 #: ``posebridge bench NAME``: one line each, and the module whose ``main(argv)`` runs it.
 _BENCHES = {
     "solver": ("the solver's per-frame step, batch loop and start-up", "posebridge.bench_solver:main"),
@@ -101,6 +109,7 @@ COMMANDS = {
     "run": ("stream a camera, video or landmark file to VMC and WebSocket (and record)", _run),
     "convert": ("video/landmarks -> .landmarks.jsonl, .pose.jsonl, .vrma, .vrm, .bvh", _convert),
     "batch": ("convert whole folders on a process pool or a Ray cluster, resumably (OUTDIR/batch.jsonl)", _batch),
+    "calibrate": ("have a running 'run' re-estimate the camera's tilt (its POST /calibrate)", _calibrate),
     "bench": ("measure speed: " + ", ".join(_BENCHES), lambda argv: _group("bench", _BENCHES, argv)),
     # models parses its own arguments (install and its options) in bridge/inference/models.py.
     "models": ("install: fetch the BlazePose models and convert them to ONNX (once)",

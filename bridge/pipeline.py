@@ -259,6 +259,8 @@ class Pipeline:
         self.ended = False
         self._closed = False
         self._disabled_recorders: dict[int, str] = {}
+        self._calib_lock = threading.Lock()
+        self._calib_requests: list[threading.Event] = []    # recalibrate()'s, for the solve thread
         fps = getattr(source, "fps", None)
         self._step = 1.0 / fps if fps else 1.0 / 30.0
         self._out_step = 1.0 / (self.config.out_fps or fps or 30.0)
@@ -294,6 +296,33 @@ class Pipeline:
                 self.error = self.error or f"internal error in the {name} stage: {exc}"
                 self.stop_event.set()
         return run
+
+    def recalibrate(self, timeout: float = 2.0) -> bool:
+        """Have the solve thread call ``solver.recalibrate()`` (re-estimate the camera's tilt) before
+        its next frame — the solver is not thread-safe, so no other thread touches it. True once
+        done, False when the solver has no such method or the solve stage did not get to it within
+        ``timeout`` seconds (not started, or stopping). Thread-safe; waits at most ``timeout``."""
+        if not callable(getattr(self.solver, "recalibrate", None)):
+            return False
+        done = threading.Event()
+        with self._calib_lock:
+            self._calib_requests.append(done)
+        return done.wait(timeout)
+
+    def _take_calibration(self) -> None:
+        """The solve thread's side of :meth:`recalibrate`: one recalibration for every request so far."""
+        with self._calib_lock:
+            waiting, self._calib_requests = self._calib_requests, []
+        if not waiting:
+            return
+        try:
+            self.solver.recalibrate()
+            self.telemetry.count("recalibrated")
+        except Exception as exc:
+            self._rate.warn("recalibrate", "the solver failed to recalibrate (%s)", exc)
+            return      # the waiters time out: the request was not carried out
+        for done in waiting:
+            done.set()
 
     def stop(self) -> None:
         """Ask every stage to stop (returns at once; :meth:`close` waits and finalizes)."""
@@ -603,6 +632,7 @@ class Pipeline:
                 timeout = 0.05
                 if live:
                     timeout = min(self._out_step, max(0.0005, next_synth - time.perf_counter()))
+                self._take_calibration()
                 try:
                     item = self._landmarks.get(timeout)
                 except Closed:

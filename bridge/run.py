@@ -26,7 +26,7 @@ from posebridge.avatars import DEFAULT_AVATAR, avatar_file, resolve
 from posebridge.errors import USER_ERROR_EXIT, UserError, check_output
 from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
 from posebridge.recorders import kind_of, make_recorders
-from posebridge.solving import add_world_arguments, build_solver, camera_report, world_config
+from posebridge.solving import add_world_arguments, build_solver, calibrate_answer, camera_report, world_config
 from posebridge.telemetry import Telemetry
 from posebridge.core.solver import MAX_SMOOTHING_LAG, SolverConfig
 from posebridge.protocols import FormatError
@@ -312,6 +312,8 @@ def run_main(args: argparse.Namespace) -> int:
         pipe = Pipeline(source, solver, outputs, recorders, estimator, telemetry,
                         PipelineConfig(speed=s.speed, loop=loop, out_fps=s.fps, log_interval=s.log_interval,
                                        give_up_s=give_up))
+        if ws is not None:      # POST /calibrate (posebridge calibrate): the solve thread re-estimates the tilt
+            ws.calibrate = lambda: calibrate_answer(pipe, solver)
         _banner(described, vmc_targets, ws, s)
         restore = _install_signals(pipe)
         try:

@@ -77,3 +77,29 @@ def image_rows(lm) -> "np.ndarray | None":
     out = np.array(lm.image[:, :, :3], dtype=np.float64)
     out[~lm.has_image] = np.nan
     return out
+
+
+#: Seconds ``calibrate_answer`` waits for the first new estimate after a recalibration.
+CALIBRATE_WAIT_S = 1.0
+
+
+def calibrate_answer(pipe, solver: Solver, wait_s: float = CALIBRATE_WAIT_S) -> dict:
+    """``POST /calibrate`` (``posebridge calibrate``): have ``pipe`` (a running Pipeline) forget
+    the tilt evidence and estimate it afresh, then answer ``{"recalibrated": bool, "camera":
+    camera_report, "reason": str (when not)}``. The camera object is taken once the new estimate
+    has a source again (at most ``wait_s`` s; ``none`` when no person was seen by then); the tilt
+    applied still turns to it at the fast rate, never jumping."""
+    import time
+    cfg = solver.config
+    if not cfg.root_motion:
+        why = "the camera's tilt is not taken out with --no-root-motion"
+    elif cfg.camera_pitch_deg is not None:
+        why = f"the camera's tilt is given (--camera-pitch {cfg.camera_pitch_deg:g}), not estimated"
+    elif not pipe.recalibrate():
+        why = "the solver did not take the request (the run is stopping)"
+    else:
+        end = time.monotonic() + wait_s
+        while solver.tilt["source"] == "none" and time.monotonic() < end:
+            time.sleep(0.02)
+        return {"recalibrated": True, "camera": camera_report(solver)}
+    return {"recalibrated": False, "reason": why, "camera": camera_report(solver)}

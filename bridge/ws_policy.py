@@ -31,7 +31,7 @@ class Decision:
     """What to do with one request.
 
     route: ``"ws"`` (the WebSocket handshake), ``"file"`` (``path`` is a key of the file table),
-        ``"avatar"``, ``"status"``, or ``"refuse"`` (answer ``status`` with ``text``).
+        ``"avatar"``, ``"status"``, ``"calibrate"`` (POST: re-estimate the camera's tilt), or ``"refuse"`` (answer ``status`` with ``text``).
     set_cookie: a ``Set-Cookie`` value to send with the response (the token, for the viewer's files).
     """
 
@@ -155,8 +155,10 @@ class Policy:
     def decide(self, method: str, target: str, headers: dict[str, str]) -> Decision:
         """The decision for one request. ``headers`` maps lower-case names to values (the first of
         repeated ones); ``target`` is the request target as sent."""
-        if method != "GET":
-            return _refuse(HTTPStatus.METHOD_NOT_ALLOWED, "only GET is served")
+        # GET for everything but /calibrate, which changes the daemon's state and so is POST only
+        # (an <img> or link on another page can make a GET, which carries no Origin to refuse).
+        if method not in ("GET", "POST"):
+            return _refuse(HTTPStatus.METHOD_NOT_ALLOWED, "only GET (and POST /calibrate) is served")
         # Origin-form only ("/path?query"); the path is split off by hand, since urlsplit would
         # read "//etc/passwd" as a host name. urlsplit still vets it: "//[x" is malformed.
         try:
@@ -180,6 +182,11 @@ class Policy:
         if by_query and path in ("/", "/index.html"):
             # The page's own module and style requests carry no query: the cookie lets them in.
             cookie = f"{self.cookie_name}={self.token}; Path=/; HttpOnly; SameSite=Strict"
+        if (path == "/calibrate") != (method == "POST"):
+            return _refuse(HTTPStatus.METHOD_NOT_ALLOWED, "POST /calibrate re-estimates the camera's tilt; "
+                                                         "every other route is GET")
+        if path == "/calibrate":
+            return Decision("calibrate", path)
         if path == "/ws":
             return Decision("ws", path)
         if path == "/status":

@@ -1,6 +1,6 @@
 """The WebSocket stream and the built-in viewer, on one port, in a thread of their own.
 
-Routes (GET only):
+Routes (GET, but for POST /calibrate):
 
 - ``/ws``          the pose stream: ``hello`` then ``pose`` messages (protocols.ws_messages)
 - ``/``            the viewer page (bridge/viewer/index.html)
@@ -10,6 +10,8 @@ Routes (GET only):
 - ``/avatar.vrm``  the avatar file, or 404 when there is none
 - ``/status``      JSON: the ``status`` callable's object + ``"ws"`` (clients, frames, drops) and
                    ``"viewer"`` (whether an avatar is served)
+- ``POST /calibrate`` JSON: the ``calibrate`` callable's answer (the daemon re-estimates the camera's
+                   tilt; ``posebridge calibrate``), 503 when the server has none
 
 Which requests are answered (host names, origins, the token) is bridge/ws_policy.py's decision.
 Only files from fixed tables are served: a request path is looked up, never joined onto a folder,
@@ -145,6 +147,8 @@ class WsServer:
         A token also protects a loopback bind. Otherwise ``WsServerError`` at construction.
     allow_origins: web page origins (``https://host:port``) besides the viewer's own that may open
         the stream (a user's own page); every other ``Origin`` is refused.
+    calibrate: a callable for ``POST /calibrate`` returning a JSON-ready dict (it may block for a
+        moment: it runs off the event loop); settable later as ``.calibrate``. None → 503.
 
     ``start()`` returns once listening (port 0 picks a free port; ``.port`` and ``.url`` then tell
     it), raising WsServerError when the port cannot be bound. ``publish(pose)`` is thread-safe and
@@ -163,7 +167,8 @@ class WsServer:
 
     def __init__(self, host: str, port: int, avatar_path: str | Path | None, hello: dict,
                  status: Callable[[], dict] | None = None, allow_remote: bool = False,
-                 token: str | None = None, allow_origins: tuple[str, ...] | list[str] = ()):
+                 token: str | None = None, allow_origins: tuple[str, ...] | list[str] = (),
+                 calibrate: Callable[[], dict] | None = None):
         remote = not is_loopback(host)
         if remote:
             if not allow_remote:
@@ -178,6 +183,7 @@ class WsServer:
         self.avatar_path = Path(avatar_path) if avatar_path is not None else None
         self._hello_obj = {"type": "hello", **{k: v for k, v in hello.items() if k != "type"}}
         self._status = status
+        self.calibrate = calibrate
         self._files = self._file_table()
         try:
             self._policy = Policy(host, self.port, self.token, self.allow_origins, frozenset(self._files),
@@ -417,7 +423,7 @@ class WsServer:
         headers = {}
         for k, v in request.headers.raw_items():
             headers.setdefault(k.lower(), v)
-        decision = self._policy.decide("GET", request.path, headers)
+        decision = self._policy.decide(request.method, request.path, headers)
         if decision.route == "ws":
             await self._websocket(conn, request)
         elif decision.route == "refuse":
@@ -427,6 +433,8 @@ class WsServer:
             await self._send_head(conn, HTTPStatus.OK, _TYPES[".json"], len(body))
             conn.writer.write(body)
             await self._drain(conn)
+        elif decision.route == "calibrate":
+            await self._calibrate(conn)
         elif decision.route == "avatar":
             if self.avatar_path is None:
                 await self._send_simple(conn, HTTPStatus.NOT_FOUND,
@@ -436,6 +444,23 @@ class WsServer:
         else:
             file = self._files[decision.path]
             await self._send_file(conn, file, _TYPES[file.suffix], decision.set_cookie)
+
+    async def _calibrate(self, conn: _Conn) -> None:
+        fn = self.calibrate
+        if fn is None:
+            await self._send_simple(conn, HTTPStatus.SERVICE_UNAVAILABLE,
+                                    "posebridge: this server has no solver to calibrate\n")
+            return
+        try:
+            answer = await asyncio.to_thread(fn)   # waits for the solve thread: off the event loop
+        except Exception as exc:
+            self._note(logging.WARNING, "calibrate failed: %s", exc)
+            await self._send_simple(conn, HTTPStatus.SERVICE_UNAVAILABLE, f"posebridge: calibrate failed: {exc}\n")
+            return
+        body = json.dumps(_finite(answer)).encode()
+        await self._send_head(conn, HTTPStatus.OK, _TYPES[".json"], len(body))
+        conn.writer.write(body)
+        await self._drain(conn)
 
     # -- HTTP -------------------------------------------------------------------------------
     async def _drain(self, conn: _Conn) -> None:

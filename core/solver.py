@@ -1285,14 +1285,15 @@ class Solver:
     def tilt(self) -> dict:
         """The camera tilt in use: ``source`` (``none`` while there is no evidence yet: a level
         camera is assumed; ``body``: the body's vertical, the fallback; ``floor``: the soles;
-        ``given``: ``camera_pitch_deg``; ``off`` without root motion), ``pitch_deg`` (down > 0)
-        and ``roll_deg``."""
+        ``given``: ``camera_pitch_deg``; ``off`` without root motion), ``pitch_deg`` (down > 0),
+        ``roll_deg`` and ``floor_points`` (the still sole points the floor estimate rests on, with
+        the slow forgetting; :meth:`recalibrate` starts them from 0)."""
         if not self._rig.ri[I_WORLD]:
-            return {"source": "off", "pitch_deg": 0.0, "roll_deg": 0.0}
+            return {"source": "off", "pitch_deg": 0.0, "roll_deg": 0.0, "floor_points": 0}
         o = S_TILT
         pitch, roll = tilt.pitch_roll(self._st[o + tilt.T_UP:o + tilt.T_UP + 3])
         return {"source": tilt.SOURCES[int(self._st[o + tilt.T_SOURCE])], "pitch_deg": round(pitch, 2),
-                "roll_deg": round(roll, 2)}
+                "roll_deg": round(roll, 2), "floor_points": int(round(self._st[o + tilt.T_W]))}
 
     def recalibrate(self) -> None:
         """Forget the tilt evidence and estimate it afresh from the next frames (a given pitch

@@ -47,3 +47,28 @@ def test_the_avatar_walks_over_the_floor(browser):
     # The floor grid is drawn and moved under the followed avatar: the bottom of the picture changed.
     diff = np.abs(later[-120:].astype(int) - away[-120:].astype(int)).max(axis=2) > 24
     assert diff.sum() > 200, diff.sum()
+
+
+def test_the_c_key_asks_the_daemon_to_recalibrate(browser):
+    """"C" on the page posts /calibrate (with the page's token) and shows the answer; the server
+    calls its calibrate callable once per press."""
+    calls = []
+
+    def calibrate() -> dict:
+        calls.append(1)
+        return {"recalibrated": True, "camera": {"tilt": {"source": "body", "pitch_deg": 19.5, "roll_deg": 0.0}}}
+
+    hello = hello_message(PoseHeader(avatar=VRM1.name))
+    with WsServer("127.0.0.1", 0, VRM1, hello, token="tok", calibrate=calibrate) as srv:
+        page = Page(browser, srv.url)
+        try:
+            page.wait("window.__posebridge && window.__posebridge.vrmLoaded")
+            page.page.keyboard.press("c")
+            page.wait("window.__posebridge.calibrations === 1")
+            st = page.state()
+            text = page.page.inner_text("#calib")
+        finally:
+            page.close()
+    assert not page.errors, page.errors
+    assert calls == [1] and st["calibration"]["recalibrated"] is True, st["calibration"]
+    assert "19.5° down" in text and "body" in text, text

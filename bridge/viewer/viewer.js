@@ -320,3 +320,29 @@ function tick() {
 loadAvatar().catch((e) => { state.error = String(e); });
 connect();
 tick();
+
+// --- calibrate -------------------------------------------------------------------------------
+// "C": the daemon forgets the camera-tilt evidence and re-estimates it from the person now
+// (POST /calibrate, the same as `posebridge calibrate`); the overlay says what it reports.
+state.calibrations = 0; // answers received (test hook)
+state.calibration = null; // the last answer
+async function calibrate() {
+  const el = $('calib');
+  el.textContent = 'calibrating…';
+  try {
+    const r = await fetch(`/calibrate${query}`, { method: 'POST' });
+    if (!r.ok) throw new Error((await r.text()).trim() || `HTTP ${r.status}`);
+    const a = await r.json();
+    state.calibration = a;
+    state.calibrations += 1;
+    const t = (a.camera && a.camera.tilt) || {};
+    el.textContent = a.recalibrated
+      ? `tilt re-estimated: ${Number(t.pitch_deg).toFixed(1)}° down (${t.source})`
+      : `not recalibrated: ${a.reason}`;
+  } catch (e) {
+    el.textContent = `calibrate failed: ${e.message || e}`;
+  }
+}
+window.addEventListener('keydown', (ev) => {
+  if ((ev.key === 'c' || ev.key === 'C') && !ev.ctrlKey && !ev.metaKey && !ev.altKey && !ev.repeat) calibrate();
+});
