@@ -99,7 +99,8 @@ def batch_main(args: argparse.Namespace) -> int:
     outdir = Path(args.outdir)
     if outdir.exists() and not outdir.is_dir():
         raise UserError(f"-o {outdir}: not a folder")
-    items = longest_first(discover(args.inputs, outdir))
+    # An earlier batch's .pose.jsonl/.landmarks.jsonl outputs, where OUTDIR is an input folder, are no inputs.
+    items = longest_first(discover(args.inputs, outdir, exclude=Manifest(outdir).made))
     if any(it.kind != "file" for it in items):
         _check_models()
     ray = args.ray

@@ -9,6 +9,7 @@ each format's: ``dance/a.mp4`` with ``--to vrma,bvh`` -> ``OUTDIR/dance/a.vrma``
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -105,18 +106,20 @@ def _kind(path: Path) -> str:
     return "video" if s in VIDEO_SUFFIXES else "image" if s in IMAGE_SUFFIXES else "file"
 
 
-def discover(inputs: list[str], outdir: str | os.PathLike) -> list[BatchInput]:
-    """The inputs named by ``inputs`` (files, folders, lists), each once, in the order found.
+def discover(inputs: list[str], outdir: str | os.PathLike,
+             exclude: Callable[[str], bool] = lambda path: False) -> list[BatchInput]:
+    """The inputs named by ``inputs`` (files, folders, lists), each once, in the order found;
+    found in a folder, a file ``exclude`` says yes to (an earlier batch's output) is no input.
 
     UserError (one line) for a missing path, a file of an unknown type, nothing found at all, or
     two inputs whose outputs would have one name (e.g. ``a.mp4`` and ``a.landmarks.jsonl`` in one
     folder)."""
     out = Path(outdir).resolve()
-    pairs: list[tuple[Path, str]] = []
+    pairs: list[tuple[Path, str, bool]] = []     # path, stem, found by walking a folder
 
     def add(p: Path, from_list: bool) -> None:
         if p.is_dir():
-            pairs.extend(_found_in(p, out))
+            pairs.extend((q, stem, True) for q, stem in _found_in(p, out))
         elif not p.exists():
             raise UserError(f"{p}: no such file or folder" + (" (named in a list of inputs)" if from_list else ""))
         elif p.name.lower().endswith(LIST_SUFFIXES) and not from_list:
@@ -125,16 +128,16 @@ def discover(inputs: list[str], outdir: str | os.PathLike) -> list[BatchInput]:
         elif _suffix_of(p) is None:
             raise UserError(f"{p}: not a video, image, landmark, pose or list (.txt) file")
         else:
-            pairs.append((p, _stem(p.name)))
+            pairs.append((p, _stem(p.name), False))
 
     for spec in inputs:
         add(Path(spec), False)
     seen: dict[str, str] = {}
     by_stem: dict[str, str] = {}
     items = []
-    for p, stem in pairs:
+    for p, stem, walked in pairs:
         full = str(p.resolve())
-        if full in seen:
+        if full in seen or (walked and exclude(full)):
             continue
         if stem in by_stem:
             raise UserError(f"{by_stem[stem]} and {full} would both be written as {out / stem}.*: rename one, "

@@ -307,3 +307,13 @@ def test_ray_missing_is_one_line_naming_the_extra(library, tmp_path):
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
     assert proc.returncode == 2 and len(lines) == 1 and "pip install 'posebridge[ray]'" in lines[0], proc.stderr
     assert not (tmp_path / "o" / "batch.jsonl").exists()
+
+
+def test_outdir_inside_the_input_folder_is_not_taken_for_input(tmp_path):
+    lib = tmp_path / "lib"
+    lib.mkdir()
+    (lib / "squats.landmarks.jsonl").write_bytes(ORACLE.read_bytes())
+    for _ in range(2):   # the second run must neither convert squats.pose.jsonl nor call it a clash
+        proc = batch(str(lib), "-o", str(lib), "--to", "pose.jsonl")
+    assert proc.returncode == 0 and "0 converted, 1 skipped, 0 failed" in proc.stderr, proc.stderr
+    assert sorted(p.name for p in lib.iterdir()) == ["batch.jsonl", "squats.landmarks.jsonl", "squats.pose.jsonl"]
