@@ -13,7 +13,6 @@ interrupted).
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import time
 from dataclasses import dataclass, field
@@ -21,7 +20,7 @@ from pathlib import Path
 
 from posebridge.batch_inputs import FORMATS, discover, longest_first, parse_formats
 from posebridge.batch_manifest import MANIFEST_NAME, Manifest
-from posebridge.batch_worker import Task, remove_temporaries
+from posebridge.batch_worker import Task, remove_temporaries, usable_cores
 from posebridge.errors import INTERRUPTED_EXIT, UserError
 from posebridge.progress import Progress, clock_text
 
@@ -148,7 +147,7 @@ def batch_main(args: argparse.Namespace) -> int:
         progress.stage_name = _files_text(tally)
         progress.step(r["frames"])
 
-    workers = args.workers or (os.cpu_count() or 1)
+    workers = args.workers or usable_cores()
     try:
         if not tasks:
             pass

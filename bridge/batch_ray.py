@@ -10,10 +10,9 @@ one line, how to install it.
 from __future__ import annotations
 
 import logging
-import os
 from collections.abc import Callable
 
-from posebridge.batch_worker import Task, Worker
+from posebridge.batch_worker import Task, Worker, usable_cores
 from posebridge.errors import UserError
 
 INSTALL_HINT = "--ray needs Ray: pip install 'posebridge[ray]' (or pip install ray)"
@@ -52,7 +51,7 @@ def run_ray(tasks: list[Task], options: dict, workers: int | None, on_result: Ca
         if address:
             ray.init(address=address, **kwargs)
         else:
-            ray.init(num_cpus=workers or os.cpu_count() or 1, **kwargs)
+            ray.init(num_cpus=workers or usable_cores(), **kwargs)
     actors = []
     try:
         n = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))

@@ -94,6 +94,14 @@ class Worker:
         self.estimators.close()
 
 
+def usable_cores() -> int:
+    """The cores this process may run on (its CPU affinity, e.g. a container's share), else all."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):       # not on macOS or Windows
+        return os.cpu_count() or 1
+
+
 def remove_temporaries(outputs: list[str] | tuple[str, ...]) -> None:
     """Delete what an interrupted writer left beside ``outputs`` (never an output itself)."""
     for out in outputs:
