@@ -48,6 +48,10 @@ def check_output(path: str, flag: str, inputs: dict[str, str | None], *, overwri
     p = Path(path)
     if p.is_dir():
         raise UserError(f"cannot write {flag} {path}: it is a folder; give a file name")
+    if p.exists() and not p.is_file():
+        # A device or FIFO (perhaps behind a symlink): "appending" to /dev/zero would record nothing.
+        raise UserError(f"cannot write {flag} {path}: not a regular file (a device, pipe or socket); "
+                        f"give a file name")
     journal = str(path).lower().endswith(JOURNALS)
     if append and not journal and p.exists() and not overwrite:
         raise UserError(f"{flag} {path} exists and --append adds only to .landmarks.jsonl and .pose.jsonl "

@@ -49,6 +49,9 @@ def decode(text: str | bytes) -> tuple[str, dict]:
         obj = json.loads(text)
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise FormatError(f"not a posebridge message: not JSON ({getattr(exc, 'msg', exc)})") from None
+    except RecursionError:
+        # Thousands of nested brackets exhaust the parser's stack: just another invalid message.
+        raise FormatError("not a posebridge message: JSON nested too deeply") from None
     if not isinstance(obj, dict) or obj.get("type") not in ("hello", "pose"):
         raise FormatError("not a posebridge message: lacks \"type\": \"hello\" or \"pose\"")
     return obj["type"], obj

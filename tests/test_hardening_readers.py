@@ -126,6 +126,22 @@ def test_devices_and_fifos_are_refused_before_reading(tmp_path):
         assert peak < 600, (args, peak)
 
 
+def test_an_output_that_is_a_device_is_refused(tmp_path):
+    """``--append`` or ``--overwrite`` onto a symlink to /dev/null would "record" into the device."""
+    (tmp_path / "dev.pose.jsonl").symlink_to("/dev/null")
+    for args in (["convert", SAMPLE, "-o", "dev.pose.jsonl", "--overwrite"],
+                 ["run", "--source", SAMPLE, "--no-vmc", "--no-ws", "--duration", "1",
+                  "--record", "dev.pose.jsonl", "--append"]):
+        rc, lines, _, _ = cli(args, tmp_path, timeout=60)
+        one_line_error(rc, lines, "not a regular file")
+
+
+def test_a_deeply_nested_websocket_message_is_one_format_error():
+    from posebridge.protocols.ws_messages import decode
+    with pytest.raises(FormatError, match="nested too deeply"):
+        decode(DEEP)
+
+
 def test_a_50_mb_line_is_skipped_without_being_held(tmp_path):
     head, *frames = sample_lines()
     path = tmp_path / "long.landmarks.jsonl"
