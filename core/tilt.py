@@ -38,6 +38,13 @@ MAX_FLATNESS = 0.2          # …and this flat (smallest / middle eigenvalue)
 MIN_BODY_FRAMES = 1.0       # standing frames before the body's vertical counts (from the first: better than level)
 STRAIGHT = 0.96             # hip–ankle distance over the leg's length: a straight leg
 FAST_DEG_S, FAST_S, SLOW_DEG_S = 30.0, 3.0, 3.0
+#: How far cameras are tilted (degrees, a prior centred on level): pitch widely (a webcam on a
+#: monitor looks down 10–35°), roll little (a camera on a monitor or tripod stands level sideways).
+PRIOR_PITCH_DEG, PRIOR_ROLL_DEG = 30.0, 4.0
+#: The body's vertical as a witness of up: the hips over the ankles lean by a posture's few degrees.
+BODY_SIGMA_DEG = 8.0
+#: Sole points of one foot standing this many frames count as one independent floor sample.
+FLOOR_SAMPLE_FRAMES = 15.0
 
 #: What the applied up vector came from (``T_SOURCE``; ``SOURCES`` names them).
 SRC_NONE, SRC_BODY, SRC_FLOOR, SRC_GIVEN = 0, 1, 2, 3
@@ -111,7 +118,7 @@ def _floor_normal(st, o, ux, uy, uz):
     little, too narrow or not flat."""
     w = st[o + T_W]
     if w < MIN_FLOOR_POINTS:
-        return 0.0, 0.0, 0.0
+        return 0.0, 0.0, 0.0, 0.0
     m = st[o + T_W + 1:o + T_W + 4] / w
     s = st[o + T_W + 4:o + T_W + 10] / w
     c = np.empty((3, 3))
@@ -123,11 +130,27 @@ def _floor_normal(st, o, ux, uy, uz):
     c[2, 2] = s[5] - m[2] * m[2]
     lam, vec = np.linalg.eigh(c)
     if lam[1] < MIN_FLOOR_SPREAD * MIN_FLOOR_SPREAD or lam[0] > MAX_FLATNESS * lam[1]:
-        return 0.0, 0.0, 0.0
+        return 0.0, 0.0, 0.0, 0.0
     nx, ny, nz = vec[0, 0], vec[1, 0], vec[2, 0]
     if nx * ux + ny * uy + nz * uz < 0.0:
         nx, ny, nz = -nx, -ny, -nz
-    return nx, ny, nz
+    # The normal's standard error (a plane fit's: the scatter off the plane over the spread along
+    # it, over the independent samples), radians.
+    sigma = math.sqrt(max(lam[0], 0.0) / (lam[1] * max(w / FLOOR_SAMPLE_FRAMES, 1.0)))
+    return nx, ny, nz, sigma
+
+
+@njit(cache=True)
+def _shrink(ex, ey, ez, sigma):
+    """The estimate ``e`` (unit up) combined with the prior (level, ``PRIOR_*_DEG``), pitch and roll
+    apart: each angle scaled by prior² / (prior² + σ²), ``sigma`` the estimate's error (radians)."""
+    pitch = math.asin(min(1.0, max(-1.0, -ez)))
+    roll = math.atan2(ex, -ey)
+    s2 = sigma * sigma
+    pp, pr = math.radians(PRIOR_PITCH_DEG) ** 2, math.radians(PRIOR_ROLL_DEG) ** 2
+    pitch *= pp / (pp + s2)
+    roll *= pr / (pr + s2)
+    return math.sin(roll) * math.cos(pitch), -math.cos(roll) * math.cos(pitch), -math.sin(pitch)
 
 
 @njit(cache=True)
@@ -149,7 +172,7 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
     # The floor as the evidence so far has it (one 3 × 3 eigen-solve a frame: it serves both the
     # low-point test and this frame's estimate, which thus lags the evidence by a frame).
     ref = (ux, uy, uz) if st[o + T_HAVE] > 0.0 else (0.0, -1.0, 0.0)
-    fx, fy, fz = _floor_normal(st, o, ref[0], ref[1], ref[2])
+    fx, fy, fz, f_sigma = _floor_normal(st, o, ref[0], ref[1], ref[2])
     have_floor = fx != 0.0 or fy != 0.0 or fz != 0.0
     # --- the floor: still, low sole points.
     k = int(st[o + T_RING_K])
@@ -212,11 +235,15 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
     # --- the estimate: the floor if it has enough, else the body, else none.
     ex, ey, ez = fx, fy, fz
     src = SRC_FLOOR
+    sigma = f_sigma
     if not have_floor:
         src = SRC_NONE
         if st[o + T_BODY] >= MIN_BODY_FRAMES:
             ex, ey, ez = _unit(st[o + T_BODY + 1], st[o + T_BODY + 2], st[o + T_BODY + 3])
             src = SRC_BODY
+            sigma = math.radians(BODY_SIGMA_DEG)
+    if src != SRC_NONE:
+        ex, ey, ez = _shrink(ex, ey, ez, sigma)
     if src == SRC_NONE:
         if st[o + T_HAVE] == 0.0:
             st[o + T_HAVE] = 1.0       # level until there is evidence

@@ -48,8 +48,8 @@ def test_lean_and_root(skel, clip, pitch, mode):
     assert tilts[-1]["source"] == "floor"
     # Feet: none below the floor; planted ones held (on this robot, whose pelvis is 0.5 m wide,
     # a little less well than on human proportions: see test_feet_stay_planted). Live on mocapbank
-    # the left toe is planted for the whole clip from its first frame: the lock judges a foot's speed
-    # over 0.25 s and the tilt settles meanwhile, so that one contact slides (measured 9 cm).
+    # on this robot the feet planted from the first frame still slide 12–17 cm p95 (on human
+    # proportions they meet the issue's 10 cm: test_feet_stay_planted_live_when_the_clip_starts_planted).
     assert s["sink.max"] <= 0.02, s
     if not live or clip == "cmu_01_01":
         assert s["slide.med"] <= (0.03 if not live else 0.045) and s["slide.p95"] <= 0.13, s
@@ -223,3 +223,30 @@ def test_foot_lock_holds_planted_feet():
     off, _, _ = _run(skel, "cmu_01_01", 20.0, SolverConfig(foot_lock=False), True)
     assert on["slide.med"] < 0.8 * off["slide.med"], (on, off)
     assert on["sink.max"] <= 0.02 and off["sink.max"] <= 0.02       # (the hips rise either way)
+
+
+@pytest.mark.parametrize("pitch", [0.0, 20.0, 35.0])
+def test_feet_stay_planted_live_when_the_clip_starts_planted(pitch):
+    """Live, on human proportions: mocapbank starts with both feet planted from its first frame,
+    while the tilt is still the first estimate's (the body's vertical). That estimate is weighed
+    against the prior that cameras stand level sideways (tilt.PRIOR_ROLL_DEG), so the feet do not
+    swing sideways as the floor's estimate takes over: slide p95 ≤ 10 cm (was 10–18.5 cm when the
+    body's 10° roll was applied as is)."""
+    s, _, _ = _run(default_skeleton(), "mocapbank", pitch, SolverConfig(), True)
+    assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10 and s["sink.max"] <= 0.02, s
+
+
+def test_the_estimate_is_weighed_against_a_level_prior():
+    """tilt._shrink: an estimate's pitch and roll each scaled by prior² / (prior² + σ²): a body
+    vertical (σ = BODY_SIGMA_DEG) keeps most of its pitch but little of its roll; a well-fitted floor
+    (σ small) keeps both."""
+    def shrunk(pitch, roll, sigma_deg):
+        u = tilt.up_from_pitch_roll(pitch, roll)
+        return tilt.pitch_roll(np.array(tilt._shrink(u[0], u[1], u[2], np.radians(sigma_deg))))
+
+    pp, pr, sb = tilt.PRIOR_PITCH_DEG ** 2, tilt.PRIOR_ROLL_DEG ** 2, tilt.BODY_SIGMA_DEG ** 2
+    p, r = shrunk(35.0, 10.0, tilt.BODY_SIGMA_DEG)
+    assert p == pytest.approx(35.0 * pp / (pp + sb), abs=0.05) and p > 30.0, p
+    assert r == pytest.approx(10.0 * pr / (pr + sb), abs=0.05) and r < 2.5, r
+    p, r = shrunk(35.0, 3.0, 0.3)
+    assert abs(p - 35.0) < 0.01 and abs(r - 3.0) < 0.03, (p, r)
