@@ -300,6 +300,45 @@ def rts_smooth(t: np.ndarray, Z: np.ndarray, R: np.ndarray, q: np.ndarray, out: 
                 sv[i] = v
 
 
+START_GATE = 4.0
+"""A coordinate's (re)start takes its velocity from its first two measurements; its third is the
+first that can contradict that velocity. When it lies more than this many standard deviations of
+its predicted spread (the prediction's variance plus the measurement's) from the prediction, one of
+the first two was a glitch (a first frame off by centimetres, a frame of another pose): the
+coordinate restarts at it (as after a jump) instead of following a velocity the glitch made up.
+(A Gaussian start is contradicted this far once in 16,000.) Only :func:`fixed_lag_push_gated`
+applies it."""
+
+
+@njit(cache=True)
+def fixed_lag_push_gated(state: np.ndarray, hist: np.ndarray, meta: np.ndarray, age: np.ndarray,
+                         z: np.ndarray, r: np.ndarray, q: np.ndarray, dt: float, out: np.ndarray) -> bool:
+    """:func:`fixed_lag_push` with the start-up check of :data:`START_GATE`. ``age (n,)`` (float64,
+    zeros for a fresh stream, kept by the caller with the buffers): each coordinate's measurements
+    since its (re)start, updated here."""
+    h = dt if dt > 0.0 else 0.0
+    for i in range(state.shape[0]):
+        if age[i] != 2.0 or math.isnan(z[i]) or math.isnan(state[i, P_COL]):
+            continue
+        p, v = state[i, P_COL], state[i, V_COL]
+        pxx, pxv, pvv = state[i, PXX_COL], state[i, PXV_COL], state[i, PVV_COL]
+        ap = p + h * v
+        axx = pxx + h * (2.0 * pxv + h * pvv) + q[i] * (h * h * h / 3.0)
+        y = z[i] - ap
+        if y * y > START_GATE * START_GATE * (axx + r[i]):
+            for c in range(STATE_COLS):     # forgotten: the push restarts it at the measurement
+                state[i, c] = np.nan
+            state[i, GAP_COL] = np.inf
+    ready = fixed_lag_push(state, hist, meta, z, r, q, dt, out)
+    s = (meta[M_PUSHED] - 1) % hist.shape[0]
+    for i in range(state.shape[0]):
+        if math.isnan(state[i, P_COL]):
+            age[i] = 0.0
+        elif not math.isnan(z[i]):
+            age[i] = age[i] + 1.0 if hist[s, i, H_LINK] != 0.0 else 1.0
+    return ready
+
+
 MIN_VISIBILITY = 0.05
 """Visibility floor in :func:`measurement_variance`: caps the inflation at 20× the std (400× the
 variance), so a doubtful landmark is trusted little but never ignored, and nothing divides by 0."""

@@ -238,6 +238,7 @@ S_T_GOOD = _s.add(B_MAX)                # …and their times
 S_PREV_OUT = _s.add(B_MAX * 4)          # last output
 S_LAST_X = _s.add(L.COUNT * 3)          # last tracked (filtered) input, MediaPipe axes
 S_LAST_T = _s.add(1)                    # the last pushed frame's time (the filter's dt)
+S_AGE = _s.add(N_Z)                     # the filter's measurements per coordinate since its start
 S_TILT = _s.add(tilt.T_SIZE)            # the tilt estimate (core.tilt's block)
 S_ROOT0 = _s.add(3)                     # the first tracked frame's root (relative mode)…
 S_HAVE_ROOT0 = _s.add(1)                # …once there is one
@@ -1040,7 +1041,10 @@ def _step(rf, ri, st, kf, hist, meta, t, rows, img, has_img, tracked, flush, out
         st[o + RING_SEEN + i] = 1.0 if seen[i] else 0.0
     dt = t - st[S_LAST_T] if k > 0 else 0.0
     st[S_LAST_T] = t
-    if not filters.fixed_lag_push(kf, hist, meta, z, r, rf[F_Q:F_Q + N_Z], dt, smoothed):
+    # (gated: a first frame that the next ones contradict, e.g. a glitch, is not smoothed into a
+    # velocity that would drag a planted foot for the next frames; core.filters.START_GATE)
+    if not filters.fixed_lag_push_gated(kf, hist, meta, st[S_AGE:S_AGE + N_Z], z, r, rf[F_Q:F_Q + N_Z], dt,
+                                        smoothed):
         return False, t, tracked, 0.0
     return _emit(rf, ri, st, meta[filters.M_EMITTED] - 1, smoothed, out)
 

@@ -45,6 +45,12 @@ PRIOR_PITCH_DEG, PRIOR_ROLL_DEG = 30.0, 4.0
 BODY_SIGMA_DEG = 8.0
 #: Sole points of one foot standing this many frames count as one independent floor sample.
 FLOOR_SAMPLE_FRAMES = 15.0
+#: How high each heel or toe landmark sits above the sole is unknown by about this much (metres:
+#: heel against toe, one foot against the other, shoes; MediaPipe's own heel/toe noise scale). It
+#: does not average away over frames or footprints, so the floor's tilt toward each direction along
+#: it is known no better than this over the sole points' spread that way (a walk toward the camera
+#: pins the pitch; feet a stride apart sideways leave the roll to the prior).
+SOLE_BIAS_M = 0.01
 
 #: What the applied up vector came from (``T_SOURCE``; ``SOURCES`` names them).
 SRC_NONE, SRC_BODY, SRC_FLOOR, SRC_GIVEN = 0, 1, 2, 3
@@ -118,7 +124,7 @@ def _floor_normal(st, o, ux, uy, uz):
     little, too narrow or not flat."""
     w = st[o + T_W]
     if w < MIN_FLOOR_POINTS:
-        return 0.0, 0.0, 0.0, 0.0
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     m = st[o + T_W + 1:o + T_W + 4] / w
     s = st[o + T_W + 4:o + T_W + 10] / w
     c = np.empty((3, 3))
@@ -130,26 +136,48 @@ def _floor_normal(st, o, ux, uy, uz):
     c[2, 2] = s[5] - m[2] * m[2]
     lam, vec = np.linalg.eigh(c)
     if lam[1] < MIN_FLOOR_SPREAD * MIN_FLOOR_SPREAD or lam[0] > MAX_FLATNESS * lam[1]:
-        return 0.0, 0.0, 0.0, 0.0
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     nx, ny, nz = vec[0, 0], vec[1, 0], vec[2, 0]
     if nx * ux + ny * uy + nz * uz < 0.0:
         nx, ny, nz = -nx, -ny, -nz
-    # The normal's standard error (a plane fit's: the scatter off the plane over the spread along
-    # it, over the independent samples), radians.
-    sigma = math.sqrt(max(lam[0], 0.0) / (lam[1] * max(w / FLOOR_SAMPLE_FRAMES, 1.0)))
-    return nx, ny, nz, sigma
+    # The normal's error, tipping toward each direction along the plane (radians²): a plane fit's
+    # (the scatter off the plane over the independent samples) plus the soles' unknown heights
+    # (SOLE_BIAS_M), over the spread that way; then as pitch and roll (core.tilt's angles).
+    off = max(lam[0], 0.0) / max(w / FLOOR_SAMPLE_FRAMES, 1.0) + SOLE_BIAS_M * SOLE_BIAS_M
+    cov = np.zeros((3, 3))
+    for k in range(1, 3):
+        g = off / lam[k]
+        for i in range(3):
+            for j in range(3):
+                cov[i, j] += g * vec[i, k] * vec[j, k]
+    rho = max(nx * nx + ny * ny, 1e-12)
+    J = np.zeros((2, 3))
+    J[0, 2] = -1.0 / math.sqrt(rho)
+    J[1, 0], J[1, 1] = -ny / rho, nx / rho
+    c = J @ cov @ J.T
+    return nx, ny, nz, c[0, 0], c[0, 1], c[1, 1]
 
 
 @njit(cache=True)
 def _shrink(ex, ey, ez, sigma):
     """The estimate ``e`` (unit up) combined with the prior (level, ``PRIOR_*_DEG``), pitch and roll
     apart: each angle scaled by prior² / (prior² + σ²), ``sigma`` the estimate's error (radians)."""
+    s2 = sigma * sigma
+    return _posterior(ex, ey, ez, s2, 0.0, s2)
+
+
+@njit(cache=True)
+def _posterior(ex, ey, ez, cpp, cpr, crr):
+    """The estimate ``e`` (unit up) whose pitch and roll err with the covariance ``[[cpp, cpr],
+    [cpr, crr]]`` (radians²) combined with the prior (level, ``PRIOR_*_DEG``, pitch and roll
+    independent): the Gaussian posterior's mean, P (P + C)⁻¹ e."""
     pitch = math.asin(min(1.0, max(-1.0, -ez)))
     roll = math.atan2(ex, -ey)
-    s2 = sigma * sigma
     pp, pr = math.radians(PRIOR_PITCH_DEG) ** 2, math.radians(PRIOR_ROLL_DEG) ** 2
-    pitch *= pp / (pp + s2)
-    roll *= pr / (pr + s2)
+    a, b, d = pp + cpp, cpr, pr + crr
+    det = a * d - b * b
+    ip, ir = (d * pitch - b * roll) / det, (a * roll - b * pitch) / det
+    pitch, roll = pp * ip, pr * ir
     return math.sin(roll) * math.cos(pitch), -math.cos(roll) * math.cos(pitch), -math.sin(pitch)
 
 
@@ -172,7 +200,7 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
     # The floor as the evidence so far has it (one 3 × 3 eigen-solve a frame: it serves both the
     # low-point test and this frame's estimate, which thus lags the evidence by a frame).
     ref = (ux, uy, uz) if st[o + T_HAVE] > 0.0 else (0.0, -1.0, 0.0)
-    fx, fy, fz, f_sigma = _floor_normal(st, o, ref[0], ref[1], ref[2])
+    fx, fy, fz, f_pp, f_pr, f_rr = _floor_normal(st, o, ref[0], ref[1], ref[2])
     have_floor = fx != 0.0 or fy != 0.0 or fz != 0.0
     # --- the floor: still, low sole points.
     k = int(st[o + T_RING_K])
@@ -235,15 +263,14 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
     # --- the estimate: the floor if it has enough, else the body, else none.
     ex, ey, ez = fx, fy, fz
     src = SRC_FLOOR
-    sigma = f_sigma
     if not have_floor:
         src = SRC_NONE
         if st[o + T_BODY] >= MIN_BODY_FRAMES:
             ex, ey, ez = _unit(st[o + T_BODY + 1], st[o + T_BODY + 2], st[o + T_BODY + 3])
             src = SRC_BODY
-            sigma = math.radians(BODY_SIGMA_DEG)
-    if src != SRC_NONE:
-        ex, ey, ez = _shrink(ex, ey, ez, sigma)
+            ex, ey, ez = _shrink(ex, ey, ez, math.radians(BODY_SIGMA_DEG))
+    else:
+        ex, ey, ez = _posterior(ex, ey, ez, f_pp, f_pr, f_rr)
     if src == SRC_NONE:
         if st[o + T_HAVE] == 0.0:
             st[o + T_HAVE] = 1.0       # level until there is evidence

@@ -55,10 +55,14 @@ def test_lean_and_root(skel, clip, pitch, mode):
         assert s["slide.med"] <= (0.03 if not live else 0.045) and s["slide.p95"] <= 0.13, s
     assert today["slide.med"] > 0.05, today
     if pitch == 0.0:
-        # A level camera: within a degree of today's (which knows it is level). The estimate sees
-        # the floor the soles show, and in this marker model CMU's left toe stands 0.8 cm higher
-        # than its right (a floor 1.2–1.9° off the mocap's vertical: the tilt left over, 1.8°).
-        assert s["up.med"] <= today["up.med"] + 1.0, (s, today)
+        # A level camera: within 0.6° of today's (which knows it is level; live 3.25° against
+        # 2.76° on CMU, 2.6° against 2.36° on mocapbank, offline equal). The estimate sees the floor
+        # the soles show: in this marker model CMU's left toe stands 0.8 cm higher than its right,
+        # and a foot's heel and toe points differ in height, which tilts the floor the first
+        # footprints show by up to 5° in pitch (the prior, wide in pitch, cannot tell that from a
+        # camera looking down) until the walk spreads them; the roll is trusted only as far as the
+        # feet's spread sideways allows (tilt.SOLE_BIAS_M), so it stays within 0.7° of level.
+        assert s["up.med"] <= today["up.med"] + 0.6, (s, today)
     else:
         # The check can fail: today's solve leans by the camera's pitch.
         assert today["up.med"] >= pitch - 3.0, today
@@ -215,6 +219,16 @@ def test_feet_stay_planted(clip):
     assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10 and s["sink.max"] <= 0.02, s
 
 
+@pytest.mark.parametrize("pitch", [0.0, 20.0])
+def test_a_glitched_first_frame_does_not_drag_the_planted_feet_live(pitch):
+    """CMU 01_01's first frame is a glitch (the right toe 17 cm off, the nose 5.5 cm, against frame
+    1) while the feet are planted. Live, the filter's start-up check (core.filters.START_GATE)
+    restarts what the next frames contradict instead of following the velocity the glitch made up:
+    slide p95 ≤ 10 cm on human proportions (without it 10.0 cm at 0°, 11.1 cm at 20°)."""
+    s, _, _ = _run(default_skeleton(), "cmu_01_01", pitch, SolverConfig(), True)
+    assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10 and s["sink.max"] <= 0.02, s
+
+
 def test_foot_lock_holds_planted_feet():
     """The same walk without the lock slides more (live, where the filter smooths least): the lock
     is what holds the feet."""
@@ -250,3 +264,31 @@ def test_the_estimate_is_weighed_against_a_level_prior():
     assert r == pytest.approx(10.0 * pr / (pr + sb), abs=0.05) and r < 2.5, r
     p, r = shrunk(35.0, 3.0, 0.3)
     assert abs(p - 35.0) < 0.01 and abs(r - 3.0) < 0.03, (p, r)
+
+
+def test_the_floor_is_trusted_along_its_spread_only():
+    """tilt._floor_normal: the floor's tilt toward each direction is known to SOLE_BIAS_M (the soles'
+    unknown heights, which no number of frames averages away) over the sole points' spread that
+    way. Still sole points of a walk toward a level camera (3 m along the view, ±10 cm sideways):
+    the pitch is pinned (error under a degree), the roll is not (several degrees), so the prior
+    keeps the roll level and the pitch as measured."""
+    rng = np.random.default_rng(0)
+    n = 600
+    pts = np.stack([rng.uniform(-0.1, 0.1, n), np.full(n, 1.0), rng.uniform(2.0, 5.0, n)], axis=1)
+    # A floor rolled 2° and pitched 3° (camera frame, y down), points 5 mm noisy off it.
+    up = tilt.up_from_pitch_roll(3.0, 2.0)
+    pts -= np.outer(pts @ up + 1.0, up)
+    pts += rng.normal(0.0, 0.005, (n, 1)) * up
+    st = np.zeros(tilt.T_SIZE)
+    st[tilt.T_W] = n
+    st[tilt.T_W + 1:tilt.T_W + 4] = pts.sum(0)
+    st[tilt.T_W + 4:tilt.T_W + 10] = [pts[:, a] @ pts[:, b] for a, b in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
+    nx, ny, nz, cpp, cpr, crr = tilt._floor_normal(st, 0, 0.0, -1.0, 0.0)
+    p, r = tilt.pitch_roll(np.array([nx, ny, nz]))
+    assert abs(p - 3.0) < 0.2 and abs(r - 2.0) < 1.0, (p, r)
+    sd_p, sd_r = np.degrees(np.sqrt(cpp)), np.degrees(np.sqrt(crr))
+    # SOLE_BIAS_M over each spread (std: 0.87 m along, 5.8 cm across), the noise's share small.
+    assert np.degrees(tilt.SOLE_BIAS_M / 0.87) <= sd_p < 1.0, sd_p
+    assert np.degrees(tilt.SOLE_BIAS_M / 0.058) <= sd_r < 1.3 * np.degrees(tilt.SOLE_BIAS_M / 0.058), sd_r
+    post = tilt.pitch_roll(np.array(tilt._posterior(nx, ny, nz, cpp, cpr, crr)))
+    assert abs(post[0] - p) < 0.05 and abs(post[1]) < 0.5 * abs(r), (post, p, r)
