@@ -120,8 +120,9 @@ def _unit(x, y, z):
 
 @njit(cache=True)
 def _floor_normal(st, o, ux, uy, uz):
-    """The flattest direction of the floor evidence (sign toward ``u``), or zeros when it is too
-    little, too narrow or not flat."""
+    """The flattest direction of the floor evidence (sign toward ``u``) and the covariance of its
+    pitch and roll errors (radians²: ``pp, pr, rr``), or zeros when it is too little, too narrow or
+    not flat."""
     w = st[o + T_W]
     if w < MIN_FLOOR_POINTS:
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
