@@ -1,5 +1,5 @@
 """Building the solver for a command: numba compiles its per-frame step on a machine's first run
-(about 10 s, then cached), which a user should be told about rather than left waiting in silence."""
+(about 20 s, then cached), which a user should be told about rather than left waiting in silence."""
 from __future__ import annotations
 
 import sys
@@ -19,7 +19,7 @@ def build_solver(skeleton: Skeleton, config: SolverConfig) -> Solver:
     """A Solver, compiled or loaded from numba's cache now (so the first frame never stalls); a
     line on stderr if that takes longer than :data:`NOTICE_AFTER_S`."""
     timer = threading.Timer(NOTICE_AFTER_S, lambda: print(
-        "posebridge: compiling the solver for this machine (the first run only, about 10 s)…",
+        "posebridge: compiling the solver for this machine (the first run only, about 20 s)…",
         file=sys.stderr, flush=True))
     timer.daemon = True
     timer.start()

@@ -16,22 +16,17 @@ from pathlib import Path
 
 import pytest
 
-from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal
 from posebridge.ws_policy import Policy
 from test_run import EXE, Receiver, _env, _get, _read_banner, _start, _stop
-from world_eval import Camera, observe, scene
+from world_eval import write_walk
 
 TOKEN = "s3cret"
 
 
 @pytest.fixture(scope="module")
 def walk(tmp_path_factory) -> Path:
-    sc = scene("cmu_01_01")
-    seen = observe(sc, Camera(pitch_deg=20.0))
     path = tmp_path_factory.mktemp("walk") / "walk.landmarks.jsonl"
-    with LandmarkJournal(path, LandmarkHeader(fps=30.0, source="synthetic walk")) as j:
-        for f in seen.frames(sc.t):
-            j.write(f)
+    write_walk(path, pitch_deg=20.0)
     return path
 
 

@@ -22,7 +22,7 @@ from posebridge.protocols.vrm import load_avatar
 from posebridge.protocols.vrma import hips_tolerance_m
 from test_run import Receiver, _get, _read_banner, _start, _stop
 from test_vmc import OscDump, _frames
-from world_eval import Camera, observe, person_leg, scene
+from world_eval import Camera, observe, person_leg, scene, write_walk
 
 ROBOT = load_avatar(VRM1_AVATAR).skeleton
 
@@ -30,13 +30,8 @@ ROBOT = load_avatar(VRM1_AVATAR).skeleton
 @pytest.fixture(scope="module")
 def walk(tmp_path_factory) -> tuple[Path, object]:
     """The walk as a landmark file (the camera 1 m up, pitched 20° down, 60°, 16:9)."""
-    sc = scene("cmu_01_01")
-    seen = observe(sc, Camera(pitch_deg=20.0))
     path = tmp_path_factory.mktemp("walk") / "walk.landmarks.jsonl"
-    with LandmarkJournal(path, LandmarkHeader(fps=30.0, source="synthetic walk")) as j:
-        for f in seen.frames(sc.t):
-            j.write(f)
-    return path, sc
+    return path, write_walk(path, pitch_deg=20.0)
 
 
 def _track_error(sc, t, hips, skel) -> np.ndarray:

@@ -30,6 +30,7 @@ from posebridge.core.camera import project
 from posebridge.core.landmarks import LandmarkFrame
 from posebridge.core.skeleton import Skeleton, forward_kinematics, landmarks_from_world
 from posebridge.core.solver import F_LEG_CHAIN, Solver, SolverConfig
+from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal
 from solver_eval import FIXTURES, LEG_LENGTH, NOISE_STD, RIGS, _basis, _torso_vectors, mocap_landmarks
 
 SOLES = (L.LEFT_HEEL, L.LEFT_FOOT_INDEX, L.RIGHT_HEEL, L.RIGHT_FOOT_INDEX)
@@ -123,6 +124,17 @@ def observe(sc: Scene, cam: Camera, seed: int = 0, noise: bool = True) -> Seen:
     image = np.zeros(rel.shape)
     image[..., :2] = project(cam_pts, cam.fov_deg, cam.aspect)
     return Seen(world, image, R @ Y, cam)
+
+
+def write_walk(path, pitch_deg: float = 20.0):
+    """CMU 01_01 seen by a camera 1 m up, pitched ``pitch_deg`` down (60°, 16:9, MediaPipe-level
+    noise), written to ``path`` as a landmark file with image rows at 30 fps; returns the scene."""
+    sc = scene("cmu_01_01")
+    seen = observe(sc, Camera(pitch_deg=pitch_deg))
+    with LandmarkJournal(path, LandmarkHeader(fps=30.0, source="synthetic walk")) as j:
+        for f in seen.frames(sc.t):
+            j.write(f)
+    return sc
 
 
 def solve(skel: Skeleton, sc: Scene, seen: Seen, cfg: SolverConfig, live: bool = False
