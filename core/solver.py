@@ -1256,6 +1256,7 @@ class Solver:
         self._rig = _build_rig(skeleton, self.config)
         self._zeros = np.zeros((L.COUNT, 5))
         self._size: tuple[int, int] | None = None
+        self._aspect = self.config.camera_aspect       # as configured, before any frame's size
         # Compile (first run) or load from numba's cache now, so the first live frame never stalls
         # (the batch path's loop loads on its first use).
         self.reset()
@@ -1264,7 +1265,11 @@ class Solver:
         self.reset()
 
     def reset(self) -> None:
-        """Forget every frame seen: the next one starts afresh."""
+        """Forget every frame seen, the image size a frame gave included: the next one starts afresh."""
+        if self._size is not None:
+            self._size = None
+            self.config.camera_aspect = self._aspect
+            self._rig.rf[F_FOCAL:F_FOCAL + 2] = camera.focal(float(self.config.camera_fov_deg), self._aspect)
         self._st = _new_state(self._rig, self.config)
         self._kf, self._hist, self._meta = filters.fixed_lag_state(N_Z, self._rig.ri[I_LAG])
 

@@ -292,3 +292,20 @@ def test_the_floor_is_trusted_along_its_spread_only():
     assert np.degrees(tilt.SOLE_BIAS_M / 0.058) <= sd_r < 1.3 * np.degrees(tilt.SOLE_BIAS_M / 0.058), sd_r
     post = tilt.pitch_roll(np.array(tilt._posterior(nx, ny, nz, cpp, cpr, crr)))
     assert abs(post[0] - p) < 0.05 and abs(post[1]) < 0.5 * abs(r), (post, p, r)
+
+
+def test_reset_forgets_the_image_size_a_frame_gave():
+    """A solver reused after ``reset`` (one per batch worker, say) solves the next clip as a fresh
+    one would: the last clip's frame size (here 4:3, against the configured 16:9) must not stay in
+    its camera model."""
+    sc = scene("cmu_01_01")
+    frames = observe(sc, Camera(pitch_deg=20.0)).frames(sc.t)[:60]
+    cfg = SolverConfig(smoothing="live")
+    fresh = [p.hips_position for p in map(Solver(default_skeleton(), cfg).solve, frames) if p]
+    used = Solver(default_skeleton(), dataclasses.replace(cfg))
+    for f in frames:
+        used.solve(dataclasses.replace(f, image_size=(640, 480)))
+    used.reset()
+    again = [p.hips_position for p in map(used.solve, frames) if p]
+    # Kept, the 4:3 model moves these hips by up to 13 cm.
+    np.testing.assert_array_equal(np.array(again), np.array(fresh))
