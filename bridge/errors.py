@@ -5,9 +5,10 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+# The family's root lives in protocols (formats raise it too); bridge code imports it from here.
+from posebridge.protocols.errors import FormatError, UserError
 
-class UserError(Exception):
-    """A problem with the user's input or setup; ``str()`` is the one line shown."""
+__all__ = ["UserError", "FormatError", "USER_ERROR_EXIT", "INTERRUPTED_EXIT", "check_output", "same_file"]
 
 
 #: The exit status of every command for a user error (bad flags, files, devices), as argparse's.

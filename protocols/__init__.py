@@ -1,5 +1,7 @@
-"""Wire and file formats. Imports only ``core``."""
+"""Wire and file formats. Imports only ``core``.
 
+``FormatError`` is re-exported from :mod:`posebridge.protocols.errors`, the error family's root.
+"""
+from posebridge.protocols.errors import FormatError, UserError
 
-class FormatError(ValueError):
-    """A file or message that cannot be read; ``str()`` is one line meant for the user."""
+__all__ = ["FormatError", "UserError"]
