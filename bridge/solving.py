@@ -74,7 +74,7 @@ def camera_report(solver: Solver) -> dict:
     nothing was seen yet, ``off``)."""
     cfg = solver.config
     tilt = solver.tilt
-    return {"fov_deg": cfg.camera_fov_deg, "aspect": round(cfg.camera_aspect, 4),
+    return {"fov_deg": cfg.camera_fov_deg, "aspect": round(solver.camera_aspect, 4),
             "root": cfg.root if cfg.root_motion else "off", "tilt": tilt, "fallback": tilt["source"] == "body"}
 
 

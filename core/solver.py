@@ -1709,8 +1709,8 @@ class Solver:
         self._rig = _build_rig(skeleton, self.config)
         self._zeros = np.zeros((L.COUNT, 5))
         self._hands_buf = np.empty((2 * HL.COUNT, 4))
-        self._size: tuple[int, int] | None = None
-        self._aspect = self.config.camera_aspect       # as configured, before any frame's size
+        self._size: tuple[int, int] | None = None     # the last frame size a frame gave
+        self._aspect: float | None = None              # the image's aspect ratio, once known
         # Compile (first run) or load from numba's cache now, so the first live frame never stalls
         # (the batch path's loop loads on its first use).
         self.reset()
@@ -1720,10 +1720,10 @@ class Solver:
 
     def reset(self) -> None:
         """Forget every frame seen, the image size a frame gave included: the next one starts afresh."""
-        if self._size is not None:
-            self._size = None
-            self.config.camera_aspect = self._aspect
-            self._rig.rf[F_FOCAL:F_FOCAL + 2] = camera.focal(float(self.config.camera_fov_deg), self._aspect)
+        if self._aspect is not None:
+            self._size = self._aspect = None
+            self._rig.rf[F_FOCAL:F_FOCAL + 2] = camera.focal(float(self.config.camera_fov_deg),
+                                                             float(self.config.camera_aspect))
         self._st = _new_state(self._rig, self.config)
         self._kf, self._hist, self._meta = filters.fixed_lag_state(N_Z, self._rig.ri[I_LAG])
 
@@ -1747,8 +1747,16 @@ class Solver:
         the next frame."""
         if not (width > 0 and height > 0):
             raise ValueError(f"image size must be positive, not {width} × {height}")
-        self.config.camera_aspect = width / height
+        # Solver state, not configuration: the caller's SolverConfig (shared, read by /status)
+        # keeps what was configured; ``camera_aspect`` says what is in use.
         self._rig.rf[F_FOCAL:F_FOCAL + 2] = camera.focal(float(self.config.camera_fov_deg), width / height)
+        self._aspect = width / height
+
+    @property
+    def camera_aspect(self) -> float:
+        """The camera model's aspect ratio (width / height) in use: the source's frame size once
+        one was given (a frame's ``image_size`` or :meth:`set_image_size`), else the configured one."""
+        return self.config.camera_aspect if self._aspect is None else self._aspect
 
     @property
     def tilt(self) -> dict:

@@ -309,3 +309,26 @@ def test_reset_forgets_the_image_size_a_frame_gave():
     again = [p.hips_position for p in map(used.solve, frames) if p]
     # Kept, the 4:3 model moves these hips by up to 13 cm.
     np.testing.assert_array_equal(np.array(again), np.array(fresh))
+
+
+def test_a_frames_image_size_is_solver_state_not_configuration():
+    """A frame's size sets the camera model's aspect ratio in the solver (``Solver.camera_aspect``,
+    what ``/status`` reports) and leaves the caller's SolverConfig as configured: one config may be
+    shared (run reads it for the face and the report), and the next solver built from it must not
+    inherit the last source's frame shape."""
+    from posebridge.solving import camera_report
+    sc = scene("cmu_01_01")
+    frame = observe(sc, Camera(pitch_deg=20.0)).frames(sc.t)[0]
+    cfg = SolverConfig()
+    s = Solver(default_skeleton(), cfg)
+    assert s.camera_aspect == pytest.approx(16.0 / 9.0)
+    s.solve(dataclasses.replace(frame, image_size=(640, 480)))
+    assert cfg.camera_aspect == pytest.approx(16.0 / 9.0)
+    assert s.camera_aspect == pytest.approx(4.0 / 3.0)
+    assert camera_report(s)["aspect"] == pytest.approx(1.3333)
+    s.set_image_size(1080, 1920)
+    assert s.camera_aspect == pytest.approx(0.5625) and cfg.camera_aspect == pytest.approx(16.0 / 9.0)
+    s.reset()
+    assert s.camera_aspect == pytest.approx(16.0 / 9.0)
+    with pytest.raises(ValueError):
+        s.set_image_size(0, 480)
