@@ -1,19 +1,18 @@
 """``posebridge`` command line (CONTRACT.md). Each subcommand lives in its own module.
 
-Errors the user can fix (UserError, FormatError, a bad option) print one line on stderr and exit
-2, whatever the command (:data:`USER_ERROR`, mapped in :func:`main` only); never a traceback.
+Errors the user can fix (a UserError: FormatError and the others of its family, a bad option)
+print one line on stderr and exit 2, whatever the command (:data:`USER_ERROR`, mapped in
+:func:`main` only); never a traceback. Each command's modules are imported only when it runs.
 """
 from __future__ import annotations
 
 import argparse
-import importlib
 import os
 import sys
 from collections.abc import Callable
 from pathlib import Path
 
 from posebridge.errors import INTERRUPTED_EXIT, USER_ERROR_EXIT, UserError
-from posebridge.protocols import FormatError
 
 __all__ = ["main", "UserError"]
 
@@ -57,15 +56,51 @@ def _calibrate(argv: list[str]) -> int:
     return calibrate.calibrate_main(parser.parse_args(argv))
 
 
-#: ``posebridge bench NAME``: one line each, and the module whose ``main(argv)`` runs it.
+def _bench_solver(argv: list[str]) -> int:
+    from posebridge.bench import solver
+    return solver.main(argv)
+
+
+def _bench_inference(argv: list[str]) -> int:
+    from posebridge.bench import inference
+    return inference.main(argv)
+
+
+def _bench_outputs(argv: list[str]) -> int:
+    from posebridge.bench import outputs
+    return outputs.main(argv)
+
+
+def _bench_vrma(argv: list[str]) -> int:
+    from posebridge.bench import recording
+    return recording.main(argv)
+
+
+def _bench_pipeline(argv: list[str]) -> int:
+    from posebridge.bench import pipeline
+    return pipeline.main(argv)
+
+
+def _bench_batch(argv: list[str]) -> int:
+    from posebridge.bench import batch
+    return batch.main(argv)
+
+
+#: ``posebridge bench NAME``: one line each, and the function running the bench package's module.
 _BENCHES = {
-    "solver": ("the solver's per-frame step, batch loop and start-up", "posebridge.bench_solver:main"),
-    "inference": ("per-frame pose inference time and memory on a video", "posebridge.bench_inference:main"),
-    "outputs": ("what sending one frame over VMC and WebSocket costs", "posebridge.bench_outputs:main"),
-    "vrma": ("a long landmark file -> .vrma, end to end", "posebridge.bench_recording:main"),
-    "pipeline": ("capture -> send latency and CPU use of the live pipeline", "posebridge.bench_pipeline:main"),
-    "batch": ("posebridge batch throughput: 1 vs 2 workers vs Ray on short clips", "posebridge.bench_batch:main"),
+    "solver": ("the solver's per-frame step, batch loop and start-up", _bench_solver),
+    "inference": ("per-frame pose inference time and memory on a video", _bench_inference),
+    "outputs": ("what sending one frame over VMC and WebSocket costs", _bench_outputs),
+    "vrma": ("a long landmark file -> .vrma, end to end", _bench_vrma),
+    "pipeline": ("capture -> send latency and CPU use of the live pipeline", _bench_pipeline),
+    "batch": ("posebridge batch throughput: 1 vs 2 workers vs Ray on short clips", _bench_batch),
 }
+
+
+def _models(argv: list[str]) -> int:
+    # models parses its own arguments (install and its options) in bridge/inference/models.py.
+    from posebridge.inference import models
+    return models.main(argv)
 
 
 def _vmc_monitor(argv: list[str]) -> int:
@@ -82,9 +117,8 @@ def _vmc_monitor(argv: list[str]) -> int:
 _VMC = {"monitor": ("a live view of the VMC stream arriving on a UDP port (what a sender sends)", _vmc_monitor)}
 
 
-def _group(name: str, subcommands: dict[str, tuple[str, str | Callable[[list[str]], int]]], argv: list[str]) -> int:
-    """``posebridge NAME SUB …``: help listing the subcommands, or SUB's own ``main(argv)`` (a
-    function, or "module:function" imported only when that subcommand runs)."""
+def _group(name: str, subcommands: dict[str, tuple[str, Callable[[list[str]], int]]], argv: list[str]) -> int:
+    """``posebridge NAME SUB …``: help listing the subcommands, or SUB's own ``main(argv)``."""
     usage = f"usage: posebridge {name} {{{','.join(subcommands)}}} [options]"
     if argv and argv[0] in ("-h", "--help"):
         width = max(map(len, subcommands))
@@ -96,15 +130,7 @@ def _group(name: str, subcommands: dict[str, tuple[str, str | Callable[[list[str
     entry = subcommands.get(argv[0])
     if entry is None:
         raise UserError(f"unknown {name} command {argv[0]!r}: choose {' or '.join(subcommands)}")
-    return _call(entry[1], argv[1:])
-
-
-def _call(main: str | Callable[[list[str]], int], argv: list[str]) -> int:
-    """Run ``main(argv)``; a "module:function" is imported only now (a command's imports are its own)."""
-    if isinstance(main, str):
-        module, _, func = main.partition(":")
-        main = getattr(importlib.import_module(module), func)
-    return main(argv)
+    return entry[1](argv[1:])
 
 
 COMMANDS = {
@@ -114,9 +140,7 @@ COMMANDS = {
     "calibrate": ("have a running 'run' re-estimate the camera's tilt, or the neutral face (POST /calibrate)",
                   _calibrate),
     "bench": ("measure speed: " + ", ".join(_BENCHES), lambda argv: _group("bench", _BENCHES, argv)),
-    # models parses its own arguments (install and its options) in bridge/inference/models.py.
-    "models": ("install: fetch the body, hand and face models and convert them to ONNX (once)",
-               lambda argv: _call("posebridge.inference.models:main", argv)),
+    "models": ("install: fetch the body, hand and face models and convert them to ONNX (once)", _models),
     "vmc": ("monitor: show the VMC stream arriving on a port", lambda argv: _group("vmc", _VMC, argv)),
 }
 
@@ -154,12 +178,19 @@ def _help() -> str:
             + "'posebridge COMMAND --help' for its options.")
 
 
-def main(argv: list[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
+def _set_process_environment() -> None:
+    """The one place posebridge sets process-wide environment variables, first thing in :func:`main`
+    (before any command imports OpenCV; tests/test_imports.py keeps it the only one). A variable the
+    user set is left as it is."""
     # OpenCV's and FFmpeg's own chatter (a missing camera, a broken video) would break the
     # one-line error rule; our messages say what went wrong.
     os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
     os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
+
+
+def main(argv: list[str] | None = None) -> int:
+    _set_process_environment()
+    argv = list(sys.argv[1:] if argv is None else argv)
     if argv and argv[0] in ("-h", "--help"):
         print(_help())
         return 0
@@ -174,7 +205,7 @@ def main(argv: list[str] | None = None) -> int:
         if cmd is None:
             raise UserError(f"unknown command {argv[0]!r}: choose {', '.join(COMMANDS)} (posebridge --help)")
         return cmd[1](argv[1:])
-    except (UserError, FormatError) as exc:
+    except UserError as exc:
         # The one place a user error becomes an exit status.
         print(f"posebridge: error: {exc}", file=sys.stderr)
         return USER_ERROR

@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from posebridge import bench_inference, bench_outputs, bench_pipeline, bench_recording, bench_solver
+from posebridge.bench import inference as bench_inference, outputs as bench_outputs, pipeline as bench_pipeline, \
+    recording as bench_recording, solver as bench_solver
 
 ROOT = Path(__file__).resolve().parents[1]
 BENCHES = {"inference": bench_inference, "pipeline": bench_pipeline, "vrma": bench_recording,

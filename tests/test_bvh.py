@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from anim_helpers import FINGER_BONES, FIXTURES, VRM0_AVATAR, VRM1_AVATAR
-from posebridge.bench_recording import synthetic_poses
+from posebridge.core.synth_poses import synthetic_poses
 from posebridge.core import quat
 from posebridge.core.skeleton import default_skeleton, forward_kinematics
 from posebridge.protocols import FormatError

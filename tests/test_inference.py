@@ -16,7 +16,7 @@ import cv2
 import numpy as np
 import pytest
 
-from posebridge import bench_inference
+from posebridge.bench import inference as bench_inference
 from posebridge.inference import detector, models, sources
 from posebridge.cli import main as posebridge
 from posebridge.inference.graph import PoseEstimator

@@ -13,7 +13,7 @@ import pytest
 from anim_helpers import (FINGER_BONES, VRM0_AVATAR, VRM0_MINIMAL, VRM1_AVATAR, angle_deg, assert_valid, node,
                           validate)
 from posebridge.avatars import DEFAULT_AVATAR
-from posebridge.bench_recording import synthetic_poses
+from posebridge.core.synth_poses import synthetic_poses
 from posebridge.core.frames import vrm0_to_vrm1_position, vrm0_to_vrm1_rotation
 from posebridge.protocols import FormatError
 from posebridge.protocols.glb import read_glb

@@ -14,7 +14,7 @@ import pytest
 from anim_helpers import (FINGER_BONES, FIXTURES, VRM0_AVATAR, VRM1_AVATAR, angle_deg, assert_valid, node,
                           validate)
 from posebridge.avatars import DEFAULT_AVATAR
-from posebridge.bench_recording import synthetic_poses
+from posebridge.core.synth_poses import synthetic_poses
 from posebridge.core import quat
 from posebridge.core.bones import REQUIRED
 from posebridge.core.frames import vrm0_to_vrm1_position, vrm0_to_vrm1_rotation

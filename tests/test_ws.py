@@ -23,7 +23,7 @@ import pytest
 from websockets.asyncio.client import connect
 from websockets.exceptions import InvalidStatus
 
-from posebridge.bench_outputs import Readers
+from posebridge.counting_receivers import Readers
 from posebridge.ws_server import WsServer, WsServerError
 from posebridge.core.skeleton import default_skeleton
 from posebridge.core.solver import solve_batch

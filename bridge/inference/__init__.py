@@ -4,7 +4,6 @@
 - ``models``: ``posebridge models install`` — weights from the mediapipe 0.10.21 wheel, converted by
   ``tflite2onnx`` and cached
 - ``sources``: camera / video / image / folder frames with timestamps
-- ``cli``: the ``models install``, ``bench inference`` and ``convert … .landmarks.jsonl`` entry points
 """
 from __future__ import annotations
 

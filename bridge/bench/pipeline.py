@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from posebridge.bench_inference import DEFAULT_VIDEO
+from posebridge.bench.inference import DEFAULT_VIDEO
 from posebridge.errors import UserError
 from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
 from posebridge.sources import SAMPLE_RECORDING, ImageSource, LandmarkReplay, SourceUnavailable, load_estimator
@@ -294,15 +294,12 @@ def main(argv: list[str]) -> int:
                                              face=a.face and hands))
             src = ImageSource(a.video)
             src.open()
-            native = None
-            try:
-                import cv2
-                cap = cv2.VideoCapture(a.video)
-                native = cap.get(cv2.CAP_PROP_FPS) or None
-                cap.release()
-            except Exception:
-                pass
             src.close()
+            import cv2
+            # The video opened above: its native rate, or None (0) where the container does not say.
+            cap = cv2.VideoCapture(a.video)
+            native = cap.get(cv2.CAP_PROP_FPS) or None
+            cap.release()
             speed = a.video_fps / native if native else 1.0
             r = _measure(src, est, a.seconds, speed, True, solver_config=SolverConfig(hands=hands))
             r["video"] = {"path": a.video, "native_fps": native, "played_fps": a.video_fps, "speed": speed}

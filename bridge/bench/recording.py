@@ -1,7 +1,7 @@
 """``posebridge bench vrma``: a long landmark file → .vrma, timed end to end (read, solve, write).
 
 The input is synthesised once (untimed) from the default skeleton: smooth random motion, forward
-kinematics (``core.skeleton``), the BlazePose landmark model, converted to the MediaPipe world frame
+kinematics (``core.synth_poses``, ``core.skeleton``), the BlazePose landmark model, converted to the MediaPipe world frame
 (``core.frames.vrm1_to_mediapipe``) and written as a ``.landmarks.jsonl`` file. Target: a 10-minute
 30 fps file in ≤ 10 s.
 """
@@ -14,47 +14,15 @@ from pathlib import Path
 
 import numpy as np
 
-from posebridge.core import quat
 from posebridge.core.frames import vrm1_to_mediapipe
 from posebridge.core.landmarks import LandmarkFrame
-from posebridge.core.pose import Pose
 from posebridge.core.skeleton import Skeleton, default_skeleton, forward_kinematics, landmarks_from_world
 from posebridge.core.solver import SolverConfig, solve_batch
+from posebridge.core.synth_poses import synthetic_motion
 from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal, load_landmarks
 from posebridge.protocols.vrma import write_vrma
 
 TARGET_S = 10.0
-
-
-def synthetic_motion(skeleton: Skeleton, times: np.ndarray, seed: int = 0, max_deg: float = 60.0,
-                     key_dt: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
-    """Smooth random motion: local rotations ``(N, B, 4)`` and hips positions ``(N, 3)``.
-
-    Every ``key_dt`` seconds each bone gets a random rotation of at most ``max_deg`` from rest; in
-    between, slerp with a smoothstep ease. The hips sway by up to 15 cm around the rest position.
-    VRM1 normalized space, metres, seconds.
-    """
-    rng = np.random.default_rng(seed)
-    times = np.asarray(times, dtype=np.float64)
-    n_keys = int(np.ceil((times[-1] - times[0]) / key_dt)) + 2
-    B = len(skeleton.names)
-    axes = rng.normal(size=(n_keys, B, 3))
-    axes /= np.linalg.norm(axes, axis=-1, keepdims=True)
-    keys = quat.from_axis_angle(axes, np.radians(rng.uniform(0.0, max_deg, size=(n_keys, B))))
-    s = (times - times[0]) / key_dt
-    k = np.minimum(s.astype(np.int64), n_keys - 2)
-    u = s - k
-    u = u * u * (3 - 2 * u)
-    rot = quat.slerp(keys[k], keys[k + 1], np.broadcast_to(u[:, None], (len(times), B)))
-    ph = rng.uniform(0, 2 * np.pi, 3)
-    sway = np.stack((0.15 * np.sin(0.7 * times + ph[0]), 0.04 * np.sin(1.3 * times + ph[1]) - 0.02,
-                     0.15 * np.sin(0.5 * times + ph[2])), axis=-1)
-    return quat.make_continuous(rot), skeleton.rest[skeleton.index["hips"]] + sway
-
-
-def synthetic_poses(skeleton: Skeleton, times: np.ndarray, seed: int = 0, max_deg: float = 60.0) -> list[Pose]:
-    rot, hips = synthetic_motion(skeleton, times, seed, max_deg)
-    return [Pose(float(t), True, skeleton.names, rot[i], hips[i]) for i, t in enumerate(times)]
 
 
 def write_synthetic_landmarks(path: str | Path, skeleton: Skeleton, minutes: float, fps: float,

@@ -112,7 +112,7 @@ def _single_process_ms(video: str, threads: int | None, frames: int = 150) -> fl
 
 
 def parser() -> argparse.ArgumentParser:
-    from posebridge.bench_inference import DEFAULT_VIDEO
+    from posebridge.bench.inference import DEFAULT_VIDEO
     ap = argparse.ArgumentParser(prog="posebridge bench batch",
                                  description="posebridge batch on 1 worker, N workers and Ray, same clips, one run.")
     ap.add_argument("video", nargs="?", default=str(DEFAULT_VIDEO), help="video to cut the clips from (default: the bundled %(default)s)")
