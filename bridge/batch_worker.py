@@ -18,7 +18,6 @@ from pathlib import Path
 import numpy as np
 
 from posebridge.errors import UserError
-from posebridge.protocols import FormatError
 
 #: Temporary names the writers use beside an output until it is complete (bridge/convert.py
 #: atomic_path, protocols/glb.py write_atomic); what an interrupted worker may leave.
@@ -82,7 +81,7 @@ class Worker:
                 # The inference stage: decoding and the estimator, frame by frame.
                 rate = progress.rate()
                 result.update(inferred=progress.done, inference_s=progress.done / rate if rate else 0.0)
-        except (UserError, FormatError) as exc:
+        except UserError as exc:
             result.update(status="failed", error=str(exc), outputs=[])
         except OSError as exc:
             result.update(status="failed", error=f"{task.path}: {exc.strerror or exc}", outputs=[])

@@ -28,13 +28,13 @@ import numpy as np
 from posebridge.avatars import resolve
 from posebridge.errors import INTERRUPTED_EXIT, UserError, check_output
 from posebridge.progress import Progress
-from posebridge.solving import (FacePoses, add_world_arguments, face_config, face_rows, face_tracks, hand_rows,
-                                hands_config, image_rows, world_config)
+from posebridge.config import WORLD_SETTINGS, add_flags
+from posebridge.solving import (FacePoses, face_config, face_rows, face_tracks, hand_rows, hands_config, image_rows,
+                                world_config)
 from posebridge.core.landmarks import LandmarkFrame
-from posebridge.protocols import FormatError
 from posebridge.core.pose import Pose
 from posebridge.core.skeleton import Skeleton
-from posebridge.core.solver import MAX_SMOOTHING_LAG, SMOOTHING_MODES, Solver, SolverConfig
+from posebridge.core.solver import SMOOTHING_MODES, Solver, SolverConfig
 from posebridge.protocols.landmarks_file import (LandmarkArrays, LandmarkHeader, LandmarkJournal, ReadReport,
                                       load_landmark_arrays)
 from posebridge.protocols.pose_file import PoseHeader, PoseJournal, read_pose_file, write_pose_file
@@ -54,20 +54,17 @@ def add_convert_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--smoothing", metavar="{offline,live,off}",
                    help="offline: the whole clip smoothed forward and backward (default); live: the causal "
                         "filter of posebridge run; off: none")
-    p.add_argument("--no-smoothing", action="store_true", help="the same as --smoothing off")
-    p.add_argument("--smoothing-lag", type=int, default=0, metavar="N",
-                   help=f"live: N frames of fixed lag, smoother, N frames later (0–{MAX_SMOOTHING_LAG}, default 0)")
-    p.add_argument("--smoothing-strength", type=float, default=1.0, metavar="X",
-                   help="lower = smoother, more lag (default 1.0)")
+    # The settings convert shares with run, as run's table declares them (with their defaults).
+    add_flags(p, ("no_smoothing", "smoothing_lag", "smoothing_strength"), layered=False)
     p.add_argument("--no-grounding", action="store_true", help="keep the hips at rest height instead of on the feet")
-    add_world_arguments(p)
+    add_flags(p, WORLD_SETTINGS, layered=False)
     p.add_argument("--fps", type=float, help="frame rate of a JSON landmark array or image folder; resampling rate for .vrma/.vrm")
     p.add_argument("--tolerance", type=float, metavar="DEG", help="keyframe reduction bound for .vrma/.vrm, degrees")
     p.add_argument("--mode", choices=("image", "video"), default="video", help="inference mode for video input")
     p.add_argument("--provider", default="cpu", metavar="NAME",
                    help="onnxruntime execution provider for video input: cpu (default), cuda, tensorrt, coreml, "
                         "directml, openvino (those the installed onnxruntime has)")
-    p.add_argument("--threads", type=int, help="inference threads")
+    add_flags(p, ("threads",), layered=False)
     p.add_argument("--no-hands", action="store_true",
                    help="no hand tracking for video and image input: faster, the fingers keep their rest pose")
     p.add_argument("--no-face", action="store_true",
@@ -129,10 +126,7 @@ def open_inference(input: str, mode: str = "video", fps: float | None = None, th
         from posebridge.inference.models import ModelsUnavailable
     except ImportError as exc:  # pragma: no cover - only without the inference package
         raise UserError(f"pose inference is not available: {exc}") from None
-    try:
-        images = sources.open_frame_source(input, fps)
-    except FormatError as exc:
-        raise UserError(str(exc)) from None
+    images = sources.open_frame_source(input, fps)   # FormatError (a UserError) for what it cannot open
     kind = sources.source_kind(input)
     if mode == "video" and kind == "image":
         mode = "image"  # one still: nothing to track

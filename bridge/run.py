@@ -13,7 +13,6 @@ from __future__ import annotations
 import argparse
 import logging
 import math
-import os
 import signal
 import sys
 import threading
@@ -26,70 +25,19 @@ from posebridge.avatars import DEFAULT_AVATAR, avatar_file, resolve
 from posebridge.errors import USER_ERROR_EXIT, UserError, check_output
 from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
 from posebridge.recorders import kind_of, make_recorders
-from posebridge.solving import (FacePoses, FaceSolver, add_world_arguments, build_solver, calibrate_answer,
-                                calibrate_face_answer, camera_report, face_config, hands_config, world_config)
+from posebridge.solving import (FacePoses, FaceSolver, build_solver, calibrate_answer, calibrate_face_answer,
+                                camera_report, face_config, hands_config, world_config)
 from posebridge.telemetry import Telemetry
-from posebridge.core.solver import MAX_SMOOTHING_LAG, SolverConfig
-from posebridge.protocols import FormatError
+from posebridge.core.solver import SolverConfig
 from posebridge.protocols.pose_file import PoseHeader
-from posebridge.protocols.vmc import BLEND_NAMES as VMC_BLEND_NAMES, PROFILES as VMC_PROFILES
 
 log = logging.getLogger("posebridge.run")
 
 
 def add_run_arguments(parser: argparse.ArgumentParser) -> None:
-    """Every flag defaults to None so that ``--config`` values apply unless a flag is given."""
-    a = parser.add_argument
-    a("--source", metavar="SRC", help="camera:N, a video, an image, a folder of images, a *.landmarks.jsonl or a "
-                                       "JSON landmark array (default: camera 0, else the bundled sample, looping)")
-    a("--vmc", metavar="HOST:PORT", action="append", help="VMC/OSC target, repeatable (default 127.0.0.1:39539)")
-    a("--no-vmc", action="store_true", default=None, help="no VMC output")
-    a("--vmc-profile", metavar="NAME", help=f"VMC receiver profile: {', '.join(VMC_PROFILES)} (default \"default\")")
-    a("--ws", metavar="HOST:PORT", help="WebSocket stream and viewer address (default 127.0.0.1:8765)")
-    a("--no-ws", action="store_true", default=None, help="no WebSocket stream or viewer")
-    a("--record", metavar="PATH", action="append",
-      help="record to .landmarks.jsonl, .pose.jsonl, .vrma, .vrm or .bvh (repeatable; an existing file is "
-           "refused unless --overwrite or --append)")
-    a("--overwrite", action="store_true", default=None, help="replace --record files that exist")
-    a("--append", action="store_true", default=None,
-      help="add to --record journals (.landmarks.jsonl, .pose.jsonl) that exist; their time runs on")
-    a("--avatar", metavar="FILE.vrm", help="the avatar to solve for and show (default: the bundled mannequin)")
-    a("--mirror", action="store_true", default=None, help="the avatar mirrors the person")
-    a("--smoothing", metavar="{live,off}",
-      help="live: a causal filter on the landmarks (default); off: none (offline needs a whole clip: "
-           "posebridge convert)")
-    a("--no-smoothing", action="store_true", default=None, help="the same as --smoothing off")
-    a("--smoothing-lag", type=int, metavar="N", help="live: N frames of fixed lag, smoother, N frames later "
-                                                     f"(0–{MAX_SMOOTHING_LAG}, default 0)")
-    a("--smoothing-strength", type=float, metavar="X", help="lower = smoother, more lag (default 1.0)")
-    add_world_arguments(parser, none_defaults=True)
-    a("--loop", action="store_true", default=None, help="restart a video or landmark file at its end")
-    a("--speed", type=float, metavar="X", help="replay speed of files (default 1.0)")
-    a("--fps", type=float, help="camera/image rate, or the timing of a JSON landmark array")
-    a("--config", metavar="FILE.toml", help="settings file mirroring these flags (flags override it)")
-    a("--duration", type=float, metavar="S", help="stop after S seconds")
-    a("--allow-remote", action="store_true", default=None,
-      help="allow a non-loopback --ws address (needs --token)")
-    a("--token", help="token WebSocket clients must give as ?token=…")
-    a("--allow-origin", metavar="URL", action="append",
-      help="a web page origin (https://host:port) besides the viewer's own that may open the stream "
-           "(repeatable; other pages are refused)")
-    a("--provider", metavar="NAME", help=f"onnxruntime execution provider for inference: {PROVIDER_CHOICES} "
-                                         "(those the installed onnxruntime has; default cpu)")
-    a("--threads", type=int, help="inference threads")
-    a("--mode", choices=("video", "image"), help="inference mode: video (tracked, default) or image (every frame on its own)")
-    a("--no-hands", dest="hands", action="store_false", default=None,
-      help="no hand tracking: faster inference, the fingers keep their rest pose (config: hands = false)")
-    a("--no-face", dest="face", action="store_false", default=None,
-      help="no face tracking: faster inference, no expressions or gaze (config: face = false)")
-    a("--vmc-blend-names", metavar="NAMES", choices=VMC_BLEND_NAMES,
-      help="how VMC blend shapes are named: vrm0 (VRM 0.x presets, default), vrm1 (VRM 1.0 presets), "
-           "arkit (perfect sync names)")
-    a("--vmc-in", metavar="[HOST:]PORT",
-      help="receive VMC blend shapes and bones (a phone face tracker, another posebridge) on this UDP port "
-           "(host 127.0.0.1 unless given; 0.0.0.0 for other machines) and merge them into the stream: theirs "
-           "win for what they send (default off)")
-    a("--log-interval", type=float, metavar="S", help="seconds between telemetry log lines (default 5, 0 = off)")
+    """``run``'s flags: every setting of :class:`bridge.config.RunSettings`, each defaulting to None
+    so that ``--config`` values apply unless a flag is given."""
+    cfgmod.add_flags(parser)
 
 
 def parse_endpoint(text: str, what: str, allow_zero: bool = False) -> tuple[str, int]:
@@ -114,10 +62,6 @@ def _setup_logging() -> None:
         logger.addHandler(h)
     logger.setLevel(logging.INFO)
 
-
-#: ``--provider`` names (bridge.inference.runtime.PROVIDERS, written out here so that ``--help``
-#: does not load onnxruntime; tests/test_product_io.py checks the two agree).
-PROVIDER_CHOICES = "cpu, cuda, tensorrt, coreml, directml, openvino"
 
 #: ``--speed`` bounds: replay timing divides by it (1e-300 would overflow the clock arithmetic).
 MIN_SPEED, MAX_SPEED = 1e-3, 1e3
@@ -167,7 +111,7 @@ def _estimator(s: cfgmod.RunSettings, what: str):
 
 
 def choose_source(s: cfgmod.RunSettings):
-    """(source, estimator or None, loop, one-line description). Raises UserError/FormatError."""
+    """(source, estimator or None, loop, one-line description). Raises UserError."""
     spec = s.source
     if spec is None:
         ok, why = src.probe_camera(0, s.fps)
@@ -205,9 +149,9 @@ def choose_source(s: cfgmod.RunSettings):
         image.open()
         if image.read() is None:
             raise UserError(f"--source {spec}: no frames")
-    except (UserError, FormatError):
+    except UserError:
         raise
-    except Exception as exc:
+    except Exception as exc:   # OpenCV's cv2.error, a decoder's ValueError…: the file is not readable
         raise UserError(f"--source {spec}: cannot read: {exc}") from None
     finally:
         image.close()
@@ -239,18 +183,11 @@ def _open_ws(s: cfgmod.RunSettings, host: str, port: int, hello: dict, status):
         if not s.token:
             raise UserError(f"--ws {s.ws} with --allow-remote needs --token SECRET "
                             f"(remote clients then open the viewer with ?token=SECRET)")
-    viewer = avatar_file(s.avatar)
-    try:
-        server = WsServer(host, port, viewer, hello, status, allow_remote=s.allow_remote, token=s.token,
-                          allow_origins=s.allow_origin)
-        server.start()
-    except OSError as exc:
-        raise UserError(f"cannot listen on {host}:{port}: {exc.strerror or exc}") from None
-    except (UserError, FormatError):
-        raise
-    except Exception as exc:  # the server's own refusal (non-loopback without --allow-remote/--token)
-        raise UserError(f"WebSocket server on {host}:{port}: {exc}") from None
-    return server
+    # The server's own refusals (a port in use, an --allow-origin that is no origin) are
+    # WsServerErrors: UserErrors whose one line says what it refused, shown as they are.
+    server = WsServer(host, port, avatar_file(s.avatar), hello, status, allow_remote=s.allow_remote,
+                      token=s.token, allow_origins=s.allow_origin)
+    return server.start()
 
 
 def _vmc_in_endpoint(spec, vmc_targets) -> tuple[str, int] | None:
@@ -305,8 +242,6 @@ def _load_bake_avatar(s: cfgmod.RunSettings, avatar):
 
 def run_main(args: argparse.Namespace) -> int:
     _setup_logging()
-    # OpenCV's own backend chatter (a missing camera, each retry) would drown our one-line logs.
-    os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
     s = cfgmod.resolve(args)
     if not s.speed > 0:
         raise UserError(f"--speed must be > 0, not {s.speed:g}")
@@ -403,16 +338,16 @@ def run_main(args: argparse.Namespace) -> int:
         for r in recorders:
             try:
                 r.close()
-            except Exception:
-                pass
+            except Exception as exc:   # the run is failing already: that error is the one to raise
+                log.warning("closing the recording %s: %s", r.path, exc)
         raise
     finally:
         _close_outputs(closers, CLOSE_DEADLINE_S)
         if estimator is not None:
             try:
                 estimator.close()
-            except Exception:
-                pass
+            except Exception as exc:   # the run's own outcome stands; the models are released at exit
+                log.warning("closing the estimator: %s", exc)
     c = telemetry.snapshot()["counters"]
     why = {"end": "the source ended", "stopped": "stopped", "error": "stopped by an error"}.get(result.reason,
                                                                                           result.reason)

@@ -22,7 +22,7 @@ from posebridge.sources import SAMPLE_RECORDING, LandmarkReplay
 from posebridge.telemetry import Telemetry
 from posebridge.core.skeleton import default_skeleton
 from posebridge.core.solver import Solver, SolverConfig
-from posebridge.protocols import FormatError
+from posebridge.config import ConfigError
 from posebridge.protocols.landmarks_file import LandmarkJournal, read_landmark_file
 from posebridge.protocols.pose_file import read_pose_file
 
@@ -311,7 +311,7 @@ def test_config_names_every_flag():
     p = argparse.ArgumentParser()
     add_run_arguments(p)
     flags = {a.dest for a in p._actions if a.dest not in ("help", "config")}
-    assert flags <= set(cfgmod._TYPES), flags - set(cfgmod._TYPES)
+    assert flags <= set(cfgmod.KEYS), flags - set(cfgmod.KEYS)
 
 
 @pytest.mark.parametrize("text, needle", [
@@ -324,7 +324,7 @@ def test_config_names_every_flag():
 def test_bad_config_is_one_clear_line(tmp_path, text, needle):
     cfg = tmp_path / "bad.toml"
     cfg.write_text(text)
-    with pytest.raises(FormatError) as e:
+    with pytest.raises(ConfigError) as e:
         cfgmod.resolve(_args(["--config", str(cfg)]))
     assert needle in str(e.value) and "\n" not in str(e.value)
 
