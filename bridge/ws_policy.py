@@ -8,15 +8,17 @@
   refused, so another web page cannot open the stream. When a token is set every route needs it:
   ``?token=…``, or the cookie the viewer page sets when it is opened with the token (its module
   and style files are fetched without a query string).
-- :class:`Outbox`: one client's queue of encoded frames, latest frame wins.
+- Which response a request that is let in gets (:class:`Decision`): the stream, a file of the fixed
+  table, the avatar, ``/status``, ``POST /calibrate[?what=camera|face]``, or a refusal with its
+  status and one line — 404 when no avatar is configured, 503 when no solver can be calibrated.
 
-Everything here is pure: strings in, decisions out.
+Everything here is pure: strings in, decisions out. Which frames each stream client gets is
+bridge/ws_stream.py's decision.
 """
 from __future__ import annotations
 
 import hmac
-from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from http import HTTPStatus
 from http.cookies import CookieError, SimpleCookie
 from urllib.parse import parse_qs, urlsplit
@@ -31,8 +33,10 @@ class Decision:
     """What to do with one request.
 
     route: ``"ws"`` (the WebSocket handshake), ``"file"`` (``path`` is a key of the file table),
-        ``"avatar"``, ``"status"``, ``"calibrate"`` (POST: re-estimate the camera's tilt), or ``"refuse"`` (answer ``status`` with ``text``).
+        ``"avatar"``, ``"status"``, ``"calibrate"`` (POST: re-estimate the camera's tilt, or with
+        ``what`` ``"camera"`` or ``"face"``), or ``"refuse"`` (answer ``status`` with ``text``).
     set_cookie: a ``Set-Cookie`` value to send with the response (the token, for the viewer's files).
+    what: for ``"calibrate"``, the query's ``what`` (None when it gives none).
     """
 
     route: str
@@ -40,6 +44,7 @@ class Decision:
     status: HTTPStatus = HTTPStatus.OK
     text: str = ""
     set_cookie: str | None = None
+    what: str | None = None
 
 
 def _refuse(status: HTTPStatus, text: str) -> Decision:
@@ -91,6 +96,7 @@ class Policy:
         any host name is answered, since other machines name this one as they know it; the token
         keeps web pages out (a DNS-rebound page has neither it nor its cookie, which is this
         host's).
+    avatar: whether an avatar is configured (``/avatar.vrm`` is a 404 otherwise).
     """
 
     bound_host: str
@@ -99,6 +105,7 @@ class Policy:
     allow_origins: tuple[str, ...] = ()
     files: frozenset[str] = frozenset()
     remote: bool = False
+    avatar: bool = True
 
     def __post_init__(self) -> None:
         origins = []
@@ -152,9 +159,10 @@ class Policy:
                 return True, False
         return False, False
 
-    def decide(self, method: str, target: str, headers: dict[str, str]) -> Decision:
+    def decide(self, method: str, target: str, headers: dict[str, str], can_calibrate: bool = True) -> Decision:
         """The decision for one request. ``headers`` maps lower-case names to values (the first of
-        repeated ones); ``target`` is the request target as sent."""
+        repeated ones); ``target`` is the request target as sent; ``can_calibrate``: whether the
+        server has a solver to calibrate now (it may be given one after start)."""
         # GET for everything but /calibrate, which changes the daemon's state and so is POST only
         # (an <img> or link on another page can make a GET, which carries no Origin to refuse).
         if method not in ("GET", "POST"):
@@ -186,42 +194,21 @@ class Policy:
             return _refuse(HTTPStatus.METHOD_NOT_ALLOWED, "POST /calibrate re-estimates the camera's tilt; "
                                                          "every other route is GET")
         if path == "/calibrate":
-            return Decision("calibrate", path)
+            if not can_calibrate:
+                return _refuse(HTTPStatus.SERVICE_UNAVAILABLE, "this server has no solver to calibrate")
+            # ?what=face: the neutral face (posebridge calibrate face); none: the camera's tilt.
+            what = parse_qs(query).get("what", [None])[0]
+            if what not in (None, "camera", "face"):
+                return _refuse(HTTPStatus.BAD_REQUEST, "/calibrate?what= takes camera or face")
+            return Decision("calibrate", path, what=what)
         if path == "/ws":
             return Decision("ws", path)
         if path == "/status":
             return Decision("status", path)
         if path == "/avatar.vrm":
+            if not self.avatar:
+                return _refuse(HTTPStatus.NOT_FOUND, "no avatar is configured (--avatar FILE.vrm)")
             return Decision("avatar", path)
         if path in self.files:
             return Decision("file", path, set_cookie=cookie)
         return _refuse(HTTPStatus.NOT_FOUND, "not found")
-
-
-#: Frames a keeping-up client may have queued: when the server thread itself was held up (a busy
-#: machine), frames are sent late rather than lost; a client that is slow never gets more than one.
-BURST = 8
-
-
-@dataclass(eq=False)  # identity-hashed: clients live in a set
-class Outbox:
-    """One connection's queue of encoded frames.
-
-    While a send to this client is in progress (its socket is full: the client is slow), a new
-    frame replaces everything queued — latest frame wins. While the client's task is idle it is
-    keeping up, so frames queue (at most ``BURST``, oldest dropped) until the task runs.
-    """
-
-    queue: deque = field(default_factory=deque)
-    sending: bool = False
-    sent: int = 0
-    dropped: int = 0
-
-    def offer(self, text: str) -> None:
-        if self.sending:
-            self.dropped += len(self.queue)
-            self.queue.clear()
-        elif len(self.queue) >= BURST:
-            self.queue.popleft()
-            self.dropped += 1
-        self.queue.append(text)

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-from posebridge.ws_server import VENDOR_DIR, VIEWER_DIR
+from posebridge.viewer_files import VENDOR_DIR, VIEWER_DIR
 
 ROOT = Path(__file__).resolve().parents[1]
 NODE_MODULES = ROOT / "node_modules"
@@ -131,7 +131,7 @@ def test_installed_wheel_serves_a_working_viewer(tmp_path):
     # a .pth appends its site-packages after the venv's own (whose posebridge comes first).
     site = Path(_run([str(py), "-c", "import sysconfig; print(sysconfig.get_path('purelib'))"]).stdout.strip())
     (site / "_test_deps.pth").write_text(sysconfig.get_path("purelib") + "\n")
-    where = _run([str(py), "-c", "import posebridge.ws_server as w, posebridge.sources as s; "
+    where = _run([str(py), "-c", "import posebridge.viewer_files as w, posebridge.sources as s; "
                   "print(w.VENDOR_DIR); print(s.SAMPLE_RECORDING)"], cwd=tmp_path)
     vendor_dir, sample = (Path(line) for line in where.stdout.split())
     assert vendor_dir.is_relative_to(site) and sample.is_relative_to(site) and sample.is_file(), where
