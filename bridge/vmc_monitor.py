@@ -17,7 +17,6 @@ import argparse
 import errno
 import select
 import shutil
-import socket
 import sys
 import textwrap
 import time
@@ -26,6 +25,7 @@ from dataclasses import dataclass, field
 from typing import TextIO
 
 from posebridge.errors import UserError
+from posebridge.udp import udp_socket
 from posebridge.protocols.vmc import (BLEND_APPLY, BLEND_VAL, BONE_POS, DEFAULT_PORT, OK, ROOT_POS, TIME,
                            VmcDatagram, read_datagram)
 
@@ -250,22 +250,14 @@ class VmcListener:
 
     def __init__(self, host: str = "127.0.0.1", port: int = DEFAULT_PORT):
         try:
-            family, _, _, _, addr = socket.getaddrinfo(host, port, type=socket.SOCK_DGRAM)[0]
-        except socket.gaierror as exc:
-            raise UserError(f"cannot listen on {host}:{port}: cannot resolve the host ({exc.strerror})") from None
-        self.sock = socket.socket(family, socket.SOCK_DGRAM)
-        try:
             # A big receive buffer: bursts between two reads (a redraw) must not be dropped.
-            self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4 << 20)
-            self.sock.bind(addr)
+            self.sock = udp_socket(host, port, f"cannot listen on {host}:{port}", bind=True, rcvbuf=4 << 20)
         except OSError as exc:
-            self.sock.close()
             hint = {errno.EADDRINUSE: " (another VMC receiver, e.g. VSeeFace or a second monitor, has this "
                                       "port: stop it or use --port)",
                     errno.EADDRNOTAVAIL: " (not an address of this machine; --host 0.0.0.0 listens on all)",
                     }.get(exc.errno, "")
             raise UserError(f"cannot listen on {host}:{port}: {exc.strerror or exc}{hint}") from None
-        self.sock.setblocking(False)
         self.address = _addr_text(self.sock.getsockname())
         self.tally = VmcTally()
 

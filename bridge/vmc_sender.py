@@ -7,11 +7,11 @@ full only drops its own datagrams: never the other targets', never a stall of th
 from __future__ import annotations
 
 import logging
-import socket
 import time
 from dataclasses import dataclass
 
 from posebridge.errors import UserError
+from posebridge.udp import udp_socket
 from posebridge.core.pose import Pose
 from posebridge.core.skeleton import Skeleton
 from posebridge.protocols.vmc import DEFAULT_PORT, VmcEncoder, VmcProfile
@@ -56,17 +56,8 @@ class TargetStats:
 class _Target:
     def __init__(self, host: str, port: int):
         self.stats = TargetStats(host, port)
-        try:
-            family, _, _, _, addr = socket.getaddrinfo(host, port, type=socket.SOCK_DGRAM)[0]
-        except socket.gaierror as exc:
-            raise VmcTargetError(f"VMC target {host}:{port}: cannot resolve the host ({exc.strerror})") from None
-        self.sock = socket.socket(family, socket.SOCK_DGRAM)
-        try:
-            self.sock.setblocking(False)
-            self.sock.connect(addr)  # connected: refusals come back on this socket only
-        except OSError:
-            self.sock.close()
-            raise
+        # Connected: refusals come back on this socket only.
+        self.sock = udp_socket(host, port, f"VMC target {host}:{port}", error=VmcTargetError)
         self._logged = -_LOG_EVERY
 
     def send(self, datagrams: list[bytes]) -> None:
