@@ -64,7 +64,7 @@ from posebridge.core.pose import Pose
 from posebridge.errors import UserError
 from posebridge.protocols.vmc import (BLEND_APPLY, BLEND_VAL, BONE_POS, MAX_BLEND_NAME, arkit_name,
                                       read_datagram)
-from posebridge.protocols.vrm_expressions import VRM0_PRESETS
+from posebridge.protocols.vrm0 import VRM0_PRESETS
 from posebridge.ratelog import RateLog
 from posebridge.vmc_monitor import VmcListener
 

@@ -1,8 +1,9 @@
-"""Read a VRM 0.x or 1.0 avatar: humanoid bone → node, rest transforms, and the rest Skeleton.
+"""Read a VRM avatar (0.x or 1.0) into one runtime humanoid: :class:`Avatar`.
 
-glTF node transforms are read in the file's own space. The Skeleton is given in VRM1 normalized
-space: VRM 1.0 files already face +Z; VRM 0.x files face −Z and are turned with
-``core.frames.vrm0_to_vrm1_position``.
+The file's version picks its loader once (protocols/vrm0.py for ``extensions.VRM``, protocols/vrm1.py
+for ``extensions.VRMC_vrm``; a file with both is read as 1.0); the loader names the bones and
+expressions in VRM 1.0's vocabulary and converts the file's space to VRM1 normalized space (+Y up,
+faces +Z, metres). glTF node transforms are read here, in the file's own space, for every version.
 """
 from __future__ import annotations
 
@@ -14,35 +15,34 @@ import numpy as np
 
 from posebridge.core import quat
 from posebridge.core.bones import BY_NAME
-from posebridge.core.frames import vrm0_to_vrm1_position
+from posebridge.core.face_expressions import ExpressionTarget
 from posebridge.core.skeleton import Skeleton, build_skeleton
-from posebridge.protocols import FormatError
+from posebridge.protocols.errors import FormatError
 from posebridge.protocols.glb import Glb, check_layout, read_glb
-from posebridge.protocols.vrm_expressions import ExpressionTarget, VrmExpressionsError, parse as parse_expressions
+from posebridge.protocols.vrm0 import VRM0
+from posebridge.protocols.vrm1 import VRM1
+from posebridge.protocols.vrm_version import VrmVersion
 
-#: VRM 0.x thumb names → VRM 1.0 (the thumb shifts one joint).
-VRM0_TO_VRM1 = {
-    "leftThumbProximal": "leftThumbMetacarpal", "leftThumbIntermediate": "leftThumbProximal",
-    "rightThumbProximal": "rightThumbMetacarpal", "rightThumbIntermediate": "rightThumbProximal",
-}
+#: The loaders, in the order a file's extensions are tried.
+VERSIONS: tuple[VrmVersion, ...] = (VRM1, VRM0)
 
 
 @dataclass
 class Avatar:
-    """A loaded VRM model.
+    """A loaded VRM model: raw file-space data for writers beside the normalized humanoid.
 
-    version: 0 (VRM 0.x, faces −Z) or 1 (VRM 1.0, faces +Z).
+    format: the version's loader (its space conversions: :class:`protocols.vrm_version.VrmVersion`).
     bone_nodes: VRM 1.0 bone name → glTF node index.
     node_world: ``(nodes, 4, 4)`` rest world matrices in the file's space.
     local_rotation: ``(nodes, 4)`` rest local rotations ``[x, y, z, w]`` in the file's space.
     parent: ``(nodes,)`` parent node index, −1 for scene roots.
     skeleton: the rest skeleton in VRM1 normalized space.
-    expressions: the avatar's expressions and lookAt (:mod:`protocols.vrm_expressions`).
+    expressions: the avatar's expressions and lookAt (VRM 1.0 names, normalized space).
     """
 
     path: str
     glb: Glb
-    version: int
+    format: VrmVersion
     bone_nodes: dict[str, int]
     node_world: np.ndarray
     local_rotation: np.ndarray
@@ -50,6 +50,21 @@ class Avatar:
     skeleton: Skeleton
     expressions: ExpressionTarget | None = None
 
+    @property
+    def version(self) -> int:
+        """0 (VRM 0.x, faces −Z) or 1 (VRM 1.0, faces +Z)."""
+        return self.format.version
+
+
+def version_of(gltf: dict) -> VrmVersion | None:
+    """The loader for this glTF JSON (None when it has no VRM extension)."""
+    ext = gltf.get("extensions") or {}
+    for v in VERSIONS:
+        if v.extension in ext:
+            if not isinstance(ext[v.extension], dict):
+                raise FormatError(f"extensions.{v.extension} is not an object")
+            return v
+    return None
 
 
 def _node_local(node: dict) -> tuple[np.ndarray, np.ndarray]:
@@ -101,63 +116,55 @@ def node_transforms(gltf: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return world, lrot, parent
 
 
-def humanoid_bones(gltf: dict, name: str = "avatar") -> tuple[int, dict[str, int]]:
-    """(VRM major version, VRM 1.0 bone name → node) from the VRM extension."""
-    ext = gltf.get("extensions", {})
-    n_nodes = len(gltf.get("nodes", []))
-    if "VRMC_vrm" in ext:
-        hb = ext["VRMC_vrm"].get("humanoid", {}).get("humanBones", {})
-        bones = {k: v.get("node") for k, v in hb.items() if isinstance(v, dict)}
-        version = 1
-    elif "VRM" in ext:
-        hb = ext["VRM"].get("humanoid", {}).get("humanBones", [])
-        bones = {VRM0_TO_VRM1.get(b.get("bone"), b.get("bone")): b.get("node") for b in hb if isinstance(b, dict)}
-        version = 0
-    else:
+def humanoid_bones(gltf: dict, name: str = "avatar") -> tuple[VrmVersion, dict[str, int]]:
+    """(the file's loader, VRM 1.0 bone name → node) of the bones this solver knows whose node exists."""
+    v = version_of(gltf)
+    if v is None:
         raise FormatError(f"{name}: not a VRM model (no VRMC_vrm or VRM extension)")
-    out = {}
-    for k, v in bones.items():
-        if k in BY_NAME and isinstance(v, int) and 0 <= v < n_nodes:
-            out[k] = v
-    return version, out
+    n_nodes = len(gltf.get("nodes", []))
+    bones = v.humanoid(gltf["extensions"][v.extension])
+    return v, {k: n for k, n in bones.items() if k in BY_NAME and isinstance(n, int) and 0 <= n < n_nodes}
 
 
 def load_avatar(path: str | os.PathLike) -> Avatar:
-    """Load a .vrm file. Raises FormatError (one line) for anything unusable."""
+    """Load a .vrm file. Raises FormatError (one line, naming the file) for anything unusable."""
     glb = read_glb(path)
     try:
         check_layout(glb, str(path))
-        version, bones = humanoid_bones(glb.json, str(path))
+        v, bones = humanoid_bones(glb.json, str(path))
         with np.errstate(all="ignore"):   # a zero scale gives NaN: the skeleton check below refuses it
             world, lrot, parent = node_transforms(glb.json)
+        # A finger's tip: the first child node of its distal bone that is no mesh, where the file has one.
+        nodes = glb.json.get("nodes", [])
+        tips = {}
+        for b, n in bones.items():
+            ends = [c for c in nodes[n].get("children", []) if "mesh" not in nodes[c]] if b.endswith("Distal") else []
+            if ends:
+                tips[b] = v.to_normalized_position(world[ends[0], :3, 3])
+        pos = {b: v.to_normalized_position(world[n, :3, 3]) for b, n in bones.items()}
+        skel = _checked_skeleton(pos, tips, Path(path).name)
+        expressions = v.expressions(glb.json["extensions"][v.extension])
     except FormatError as exc:
         msg = str(exc)
         raise FormatError(msg if msg.startswith(str(path)) else f"{path}: {msg}") from None
     except (ValueError, TypeError, KeyError, AttributeError, IndexError) as exc:
         raise FormatError(f"{path}: malformed VRM ({type(exc).__name__}: {exc})") from None
-    pos = {b: world[n, :3, 3] for b, n in bones.items()}
-    # A finger's tip: the first child node of its distal bone that is no mesh, where the file has one.
-    nodes = glb.json.get("nodes", [])
-    tips = {}
-    for b, n in bones.items():
-        ends = [c for c in nodes[n].get("children", []) if "mesh" not in nodes[c]] if b.endswith("Distal") else []
-        if ends:
-            tips[b] = world[ends[0], :3, 3]
-    if version == 0:
-        pos = {b: vrm0_to_vrm1_position(p) for b, p in pos.items()}
-        tips = {b: vrm0_to_vrm1_position(p) for b, p in tips.items()}
+    return Avatar(str(path), glb, v, bones, world, lrot, parent, skel, expressions)
+
+
+#: Bone pairs that must lie apart: a skeleton with one of them of zero length cannot be solved.
+_SEGMENTS = [("hips", "head")] + [(f"{s}{a}", f"{s}{b}") for s in ("left", "right")
+                                  for a, b in (("UpperArm", "LowerArm"), ("LowerArm", "Hand"),
+                                               ("UpperLeg", "LowerLeg"), ("LowerLeg", "Foot"))]
+
+
+def _checked_skeleton(pos: dict[str, np.ndarray], tips: dict[str, np.ndarray], label: str) -> Skeleton:
+    """The rest skeleton from normalized bone positions; FormatError when it cannot be solved."""
     try:
-        skel = build_skeleton(pos, label=Path(path).name, tips=tips)
+        skel = build_skeleton(pos, label=label, tips=tips)
     except ValueError as exc:
-        raise FormatError(f"{path}: {exc}") from None
+        raise FormatError(str(exc)) from None
     ix, r = skel.index, skel.rest
-    segments = [("hips", "head")] + [(f"{s}{a}", f"{s}{b}") for s in ("left", "right")
-                                     for a, b in (("UpperArm", "LowerArm"), ("LowerArm", "Hand"),
-                                                  ("UpperLeg", "LowerLeg"), ("LowerLeg", "Foot"))]
-    if not np.all(np.isfinite(r)) or any(np.linalg.norm(r[ix[b]] - r[ix[a]]) < 1e-3 for a, b in segments):
-        raise FormatError(f"{path}: unusable skeleton: limb or spine bones of zero length")
-    try:
-        expressions = parse_expressions(glb.json)
-    except VrmExpressionsError as exc:
-        raise FormatError(f"{path}: {exc}") from None
-    return Avatar(str(path), glb, version, bones, world, lrot, parent, skel, expressions)
+    if not np.all(np.isfinite(r)) or any(np.linalg.norm(r[ix[b]] - r[ix[a]]) < 1e-3 for a, b in _SEGMENTS):
+        raise FormatError("unusable skeleton: limb or spine bones of zero length")
+    return skel
