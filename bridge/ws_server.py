@@ -210,7 +210,6 @@ class WsServer:
         ready.set()
         await self._stopped.wait()
         self._server.close()
-        tasks = []
         for c in list(self._conns):
             if c.protocol is not None and c.protocol.state is State.OPEN and self._stream.idle(c) \
                     and not c.closing:
@@ -220,8 +219,7 @@ class WsServer:
             else:
                 # A client whose socket is full would never take the close frame: drop it outright.
                 c.abort()
-        for t in [t for t in asyncio.all_tasks() if t is not asyncio.current_task()]:
-            tasks.append(t)
+        tasks = [t for t in asyncio.all_tasks() if t is not asyncio.current_task()]
         if tasks:
             await asyncio.wait(tasks, timeout=1.0)
             for t in tasks:
