@@ -55,6 +55,35 @@ class Avatar:
         """0 (VRM 0.x, faces −Z) or 1 (VRM 1.0, faces +Z)."""
         return self.format.version
 
+    @property
+    def skeleton_nodes(self) -> np.ndarray:
+        """``(B,)`` the glTF node of each of ``skeleton.names``."""
+        return np.array([self.bone_nodes[b] for b in self.skeleton.names], dtype=np.int64)
+
+    def raw_rotations(self, normalized: np.ndarray) -> np.ndarray:
+        """``(..., B, 4)`` normalized local rotations of ``skeleton.names`` → the bone nodes' local
+        rotations in the file's space, as three-vrm maps normalized to raw bones:
+        ``raw = P⁻¹ · n · P · R`` (n turned into the file's space first; P = the bone node's parent's
+        rest WORLD rotation, R = the node's rest LOCAL rotation). The rest pose maps to the rest pose."""
+        n = self.format.from_normalized_rotation(normalized)
+        nodes = self.skeleton_nodes
+        parent = self.parent[nodes]
+        # Columns normalised first so that a scaled ancestor does not leak into the rotation.
+        m = self.node_world[np.maximum(parent, 0), :3, :3]
+        p = quat.from_matrix(m / np.linalg.norm(m, axis=-2, keepdims=True))
+        p[parent < 0] = quat.IDENTITY
+        return quat.mul(quat.mul(quat.conj(p), n), quat.mul(p, self.local_rotation[nodes]))
+
+    def raw_hips_translation(self, hips: np.ndarray) -> np.ndarray:
+        """``(..., 3)`` hips positions (normalized world, metres) → the hips node's translation in
+        its parent node's space (its scale included), in the file's space."""
+        h = self.format.from_normalized_position(hips)
+        ph = int(self.parent[self.bone_nodes["hips"]])
+        if ph >= 0:
+            inv = np.linalg.inv(self.node_world[ph])
+            h = h @ inv[:3, :3].T + inv[:3, 3]
+        return h
+
 
 def version_of(gltf: dict) -> VrmVersion | None:
     """The loader for this glTF JSON (None when it has no VRM extension)."""

@@ -159,3 +159,22 @@ def test_the_version_is_chosen_once_and_a_bad_extension_is_one_line(tmp_path):
     path = _write(glb, none, tmp_path / "plain.vrm")
     with pytest.raises(FormatError, match="not a VRM model"):
         load_avatar(path)
+
+
+@pytest.mark.parametrize("src", ["addon_minimal_vrm0.vrm", "addon_debug_robot_vrm1.vrm"])
+def test_the_rest_pose_maps_to_the_files_own_rest_transforms(tmp_path, src):
+    """On a rig whose every node has a random rest rotation under a scaled, turned root: identity
+    normalized rotations are each bone node's own rest rotation, and the normalized rest hips are
+    the hips node's own translation, as the file gives them (three-vrm's normalized → raw rig)."""
+    from test_vrm_bake import _twisted_copy
+    path = tmp_path / "twisted.vrm"
+    _twisted_copy(AVATARS / src, path, root_scale=1.5)
+    av = load_avatar(path)
+    js = read_glb(path).json
+    nodes = av.skeleton_nodes
+    rest = np.array([js["nodes"][n]["rotation"] for n in nodes])
+    raw = av.raw_rotations(np.tile(quat.IDENTITY, (2, len(nodes), 1)))
+    assert raw.shape == (2, len(nodes), 4)
+    assert np.all(np.abs(np.sum(raw * rest, axis=-1)) > 1 - 1e-9)
+    hips = av.skeleton.rest[av.skeleton.index["hips"]]
+    np.testing.assert_allclose(av.raw_hips_translation(hips), js["nodes"][av.bone_nodes["hips"]]["translation"], atol=1e-9)
