@@ -26,25 +26,9 @@ PACKAGE_DIRS = {"bridge": "posebridge", "core": "posebridge.core", "protocols": 
 #: (d) The one module allowed to import the benchmarks, and only inside functions: `posebridge bench
 #: NAME` runs them.
 BENCH_DISPATCH = "posebridge.cli"
-#: (e) Where process-wide environment variables may be set: (module, function).
+#: (e) Where process-wide environment variables may be set: (module, function). No module sets a
+#: child's environment through ``os.environ`` (those pass ``env=`` to the child), so none is listed.
 ENV_SETTERS = {("posebridge.cli", "_set_process_environment")}
-
-#: Files another helper is changing in this same redesign (issue 14): their findings are expected
-#: failures, each its own test naming the file, until that lands. strict: the marker fails once the
-#: file is fixed, so that it is removed here and the file is checked like every other.
-PENDING = {
-    "dynamic": {"bridge/recorders.py": "HC removes recorders.py's importlib.import_module (issue 14)"},
-    "environ": {},
-}
-
-
-def _pending(kind: str) -> list:
-    return [pytest.param(f, marks=pytest.mark.xfail(reason=why, strict=True), id=f)
-            for f, why in PENDING[kind].items()]
-
-
-def _rel(mod: "Module") -> str:
-    return mod.path.relative_to(ROOT).as_posix()
 
 
 @dataclass
@@ -64,6 +48,10 @@ class Module:
     tree: ast.Module
     is_package: bool
     imports: list[Import] = field(default_factory=list)
+
+
+def _rel(mod: Module) -> str:
+    return mod.path.relative_to(ROOT).as_posix()
 
 
 def _module_name(path: Path) -> tuple[str, bool]:
@@ -203,23 +191,14 @@ def _dynamic_imports(mod: Module) -> list[str]:
         arg = node.args[0] if node.args else None
         literal = arg.value if isinstance(arg, ast.Constant) and isinstance(arg.value, str) else None
         if literal is None or literal == "posebridge" or literal.startswith(("posebridge.", ".")):
-            out.append(f"{mod.path.relative_to(ROOT)}:{node.lineno} {ast.unparse(node)}")
+            out.append(f"{_rel(mod)}:{node.lineno} {ast.unparse(node)}")
     return out
 
 
-def _no_dynamic_imports(files) -> None:
-    bad = [line for m in MODULES.values() if files(_rel(m)) for line in _dynamic_imports(m)]
+def test_no_dynamic_imports_of_our_own_modules():
+    bad = [line for m in MODULES.values() for line in _dynamic_imports(m)]
     assert not bad, "import our modules with import statements (lazy ones inside a function if need be):\n" \
         + "\n".join(bad)
-
-
-def test_no_dynamic_imports_of_our_own_modules():
-    _no_dynamic_imports(lambda f: f not in PENDING["dynamic"])
-
-
-@pytest.mark.parametrize("path", _pending("dynamic"))
-def test_no_dynamic_imports_in_a_file_being_changed(path):
-    _no_dynamic_imports(lambda f: f == path)
 
 
 def test_the_dynamic_import_finder_sees_one():
@@ -317,6 +296,13 @@ def test_the_product_never_imports_the_benchmarks():
         + "\n".join(bad)
 
 
+def test_the_benchmarks_measure_the_products_parts_not_the_run_command():
+    # What a bench shares with `run` (the estimator's warm-up, say) lives in a product module both use.
+    bad = [_where(i) for m in MODULES.values() if _layer(m.name) == "posebridge.bench" for i in m.imports
+           if i.target == "posebridge.run"]
+    assert not bad, "\n".join(bad)
+
+
 def test_the_benchmarks_are_a_package_of_their_own():
     assert any(_layer(m) == "posebridge.bench" for m in MODULES)
     assert not list((ROOT / "bridge").glob("bench_*.py")), "benchmarks belong in bridge/bench/"
@@ -346,24 +332,14 @@ def _env_writes(mod: Module) -> list[tuple[str | None, str]]:
             hit = (f.attr in ("setdefault", "update", "pop", "clear", "popitem") and _is_environ(f.value)) or \
                 (f.attr in ("putenv", "unsetenv") and isinstance(f.value, ast.Name) and f.value.id == "os")
         if hit:
-            out.append((func, f"{mod.path.relative_to(ROOT)}:{node.lineno} {ast.unparse(node).splitlines()[0]}"))
+            out.append((func, f"{_rel(mod)}:{node.lineno} {ast.unparse(node).splitlines()[0]}"))
     return out
 
 
-def _env_set_only_at_start_up(files) -> None:
-    bad = [where for m in MODULES.values() if files(_rel(m)) for func, where in _env_writes(m)
-           if (m.name, func) not in ENV_SETTERS]
+def test_environment_variables_are_set_in_one_place_at_start_up():
+    bad = [where for m in MODULES.values() for func, where in _env_writes(m) if (m.name, func) not in ENV_SETTERS]
     assert not bad, f"set process-wide environment variables only in {sorted(ENV_SETTERS)} " \
                     "(a child's environment: pass env= to it):\n" + "\n".join(bad)
-
-
-def test_environment_variables_are_set_in_one_place_at_start_up():
-    _env_set_only_at_start_up(lambda f: f not in PENDING["environ"])
-
-
-@pytest.mark.parametrize("path", _pending("environ"))
-def test_environment_variables_in_a_file_being_changed(path):
-    _env_set_only_at_start_up(lambda f: f == path)
 
 
 def test_the_start_up_function_sets_them_and_main_calls_it_first():
