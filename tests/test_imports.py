@@ -13,15 +13,16 @@ run). Checked:
 from __future__ import annotations
 
 import ast
+import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+_SETUPTOOLS = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["setuptools"]
 #: The checkout's folders and the package each one is installed as (pyproject.toml's package-dir).
-PACKAGE_DIRS = {"bridge": "posebridge", "core": "posebridge.core", "protocols": "posebridge.protocols",
-                "recordings": "posebridge.recordings"}
+PACKAGE_DIRS = {folder: package for package, folder in _SETUPTOOLS["package-dir"].items()}
 
 #: (d) The one module allowed to import the benchmarks, and only inside functions: `posebridge bench
 #: NAME` runs them.
@@ -145,6 +146,7 @@ def _layer(name: str) -> str:
 # The reader itself: it must see what it claims to see.
 
 def test_the_reader_sees_every_package_and_lazy_and_relative_imports():
+    assert set(PACKAGE_DIRS) == {"bridge", "core", "protocols", "recordings"}
     assert {"posebridge.cli", "posebridge.core.solver", "posebridge.protocols.vrma",
             "posebridge.inference.graph"} <= set(MODULES)
     tree = ast.parse("import posebridge.core.quat\n"
@@ -301,6 +303,14 @@ def test_the_benchmarks_measure_the_products_parts_not_the_run_command():
     bad = [_where(i) for m in MODULES.values() if _layer(m.name) == "posebridge.bench" for i in m.imports
            if i.target == "posebridge.run"]
     assert not bad, "\n".join(bad)
+
+
+def test_every_package_is_installed():
+    # A package folder pyproject.toml does not list is left out of the wheel: `posebridge bench`
+    # (posebridge.bench) would work from a checkout and fail installed.
+    listed = set(_SETUPTOOLS["packages"])
+    packages = {m.name for m in MODULES.values() if m.is_package}
+    assert "posebridge.bench" in packages and packages <= listed, sorted(packages - listed)
 
 
 def test_the_benchmarks_are_a_package_of_their_own():
