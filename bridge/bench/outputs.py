@@ -10,12 +10,12 @@ milliseconds. Target: median ≤ 0.3 ms for both outputs together, judged on the
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 
 import numpy as np
 
 from posebridge.counting_receivers import Readers
+from posebridge.errors import UserError
 from posebridge.vmc_sender import VmcSender
 from posebridge.ws_server import WsServer
 from posebridge.core import quat
@@ -76,8 +76,7 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--check", action="store_true", help=f"exit 1 when the median exceeds {TARGET_MS} ms")
     args = ap.parse_args(argv)
     if args.frames < 1 or args.vmc_targets < 1 or args.ws_clients < 0 or args.rate < 0:
-        print("posebridge: error: --frames and --vmc-targets must be ≥ 1, --ws-clients and --rate ≥ 0", file=sys.stderr)
-        return 2
+        raise UserError("--frames and --vmc-targets must be ≥ 1, --ws-clients and --rate ≥ 0")
 
     poses = _poses(args.frames)
     skel = default_skeleton()
