@@ -11,7 +11,8 @@ continuity) it is better fed every frame; a solver that stays slow still drops, 
 Recording gets a FIFO queue drained by its own thread: journals hold every solved frame, and a
 slow disk never delays the live outputs.
 
-Faults are handled here, the same way for every source (see ``bridge.sources`` for the interface):
+Faults are handled here, the same way for every source (``bridge.sources.Source`` is the interface;
+the timing and retry rules are ``bridge.capture``'s):
 
 - a live source (camera) that fails to open, raises, ends or keeps returning bad frames is closed
   and reopened with exponential back-off (0.1 s … 1 s); meanwhile the solver is fed untracked
@@ -45,8 +46,10 @@ import numpy as np
 
 from posebridge.core.hand_landmarks import COUNT as HAND_COUNT, HandLandmarks
 from posebridge.core.landmarks import COUNT, LandmarkFrame
+from posebridge.capture import Pacer, ReconnectPolicy, SourceClock, SourceState, problem_line
 from posebridge.core.pose import Pose
 from posebridge.ratelog import RateLog
+from posebridge.sources import ReadsFile, Source
 from posebridge.telemetry import Telemetry
 
 log = logging.getLogger("posebridge.pipeline")
@@ -56,6 +59,10 @@ T = TypeVar("T")
 
 class Closed(Exception):
     """The producer closed the slot and the last item has been taken."""
+
+
+class _CaptureEnds(Exception):
+    """The capture stage ends here: stopped during a wait, or the source failed for good."""
 
 
 class LatestSlot(Generic[T]):
@@ -186,6 +193,15 @@ class PipelineConfig:
     give_up_s: float | None = None
 
 
+def _unpack(item: Any) -> tuple[float, Any]:
+    """A source's ``(t, payload)``; ``t`` NaN (a bad frame) when the item is not such a pair."""
+    try:
+        raw_t, payload = item
+        return float(raw_t), payload
+    except (TypeError, ValueError):
+        return float("nan"), None
+
+
 def valid_image(img: Any) -> bool:
     return isinstance(img, np.ndarray) and img.dtype == np.uint8 and img.ndim in (2, 3) and img.size > 0 \
         and (img.ndim == 2 or img.shape[2] in (1, 3, 4))
@@ -248,7 +264,7 @@ class Pipeline:
     and ``recorders``. Use :meth:`run` (blocking, for the main thread) or :meth:`start` /
     :meth:`stop` / :meth:`close`."""
 
-    def __init__(self, source, solver: SolverLike, outputs: Iterable[Output] = (), recorders: Iterable[Recorder] = (),
+    def __init__(self, source: Source, solver: SolverLike, outputs: Iterable[Output] = (), recorders: Iterable[Recorder] = (),
                  estimator: Estimator | None = None, telemetry: Telemetry | None = None,
                  config: PipelineConfig | None = None, overlay: Callable[[Pose], Pose] | None = None):
         self.source = source
@@ -287,11 +303,11 @@ class Pipeline:
         self._disabled_recorders: dict[int, str] = {}
         self._calib_lock = threading.Lock()
         self._calib_requests: list[threading.Event] = []    # recalibrate()'s, for the solve thread
-        fps = getattr(source, "fps", None)
+        fps = source.fps
         self._step = 1.0 / fps if fps else 1.0 / 30.0
         self._out_step = 1.0 / (self.config.out_fps or fps or 30.0)
         # Names only, no folders: /status and the hello are readable by the viewer page.
-        tel.set_info(source=Path(str(getattr(source, "name", "?"))).name, source_kind=source.kind,
+        tel.set_info(source=Path(source.name).name, source_kind=source.kind,
                      source_state="starting", outputs=[o.name for o in self.outputs],
                      recording=[Path(str(r.path)).name for r in self.recorders])
 
@@ -382,10 +398,7 @@ class Pipeline:
                 r.close()
             except Exception as exc:
                 errors.append(f"{r.path}: could not finalize: {exc}")
-        try:
-            self.source.close()
-        except Exception:
-            pass
+        self._close_source()
         return errors
 
     def run(self, duration: float | None = None) -> PipelineResult:
@@ -409,11 +422,7 @@ class Pipeline:
         return PipelineResult(reason, self.error, errors, self.source_failed)
 
     # ---- stages ----------------------------------------------------------------------------------
-    def _wait_backoff(self, delay: float) -> bool:
-        """Sleep ``delay`` unless stopped; True when the pipeline should go on."""
-        return not self.stop_event.wait(delay)
-
-    def _set_state(self, state: str) -> None:
+    def _set_state(self, state: SourceState) -> None:
         if state == "running":
             self._source_down.clear()
         else:
@@ -421,175 +430,130 @@ class Pipeline:
         self.telemetry.set_info(source_state=state)
 
     def _capture_loop(self, out: LatestSlot[Item]) -> None:
+        """open → read → validate → re-time → pace → hand off. A live source that fails is
+        reconnected through one :class:`ReconnectPolicy`; a file ends the run (or rewinds)."""
         src, cfg, tel = self.source, self.config, self.telemetry
-        stop = self.stop_event
+        policy = ReconnectPolicy(src.name, cfg.backoff_min, cfg.backoff_max, cfg.max_bad_in_row,
+                                 cfg.give_up_s if src.live else None)
+        clock = SourceClock(src.live, self._step)
+        pacer = Pacer(cfg.speed, cfg.max_gap_s, cfg.late_reanchor_s, time.perf_counter, self.stop_event.wait)
         opened = False
-        backoff = cfg.backoff_min
-        offset = 0.0          # shift of the source's t (loops)
-        rebase = False        # after a rewind: map the next frame to last_t + one step
-        last_t: float | None = None
-        anchor: tuple[float, float] | None = None   # (perf_counter, t) that pacing counts from
-        bad_run = 0
         seq = 0
-        ever_opened = False
-        overshoot = 0.0       # learnt lateness of timed waits (seconds), for paced sources
-        prev_raw: float | None = None   # the previous frame's own t, and the file's frame spacing
-        raw_step: float | None = None
-        delivered = False     # a valid frame has arrived (then a live source is retried for ever)
-        problem = f"{src.name}: no frame yet"   # why a live source has not delivered, the latest reason
-        tries = 0
         try:
-            while not stop.is_set():
-                if (cfg.give_up_s is not None and src.live and not delivered
-                        and time.perf_counter() - self._t0 >= cfg.give_up_s):
-                    self.error = (f"{problem} (gave up after {tries} "
-                                  f"{'try' if tries == 1 else 'tries'} in {cfg.give_up_s:g} s)")
-                    self.source_failed = True
-                    return
+            while not self.stop_event.is_set():
+                why = policy.give_up(time.perf_counter() - self._t0)
+                if why is not None:
+                    self._source_error(why)
                 if not opened:
-                    try:
-                        src.open()
-                    except Exception as exc:
-                        if not src.live:
-                            self.error = str(exc) or f"cannot open {src.name}"
-                            self.source_failed = True
-                            return
-                        tries += 1
-                        msg = str(exc) or f"cannot open ({type(exc).__name__})"
-                        problem = msg if msg.startswith(src.name) else f"{src.name}: {msg}"
-                        self._set_state("reconnecting")
-                        tel.count("source_errors")
-                        self._rate.warn("open", "%s unavailable (%s); retrying in %.1f s", src.name, exc, backoff)
-                        if not self._wait_backoff(backoff):
-                            return
-                        backoff = min(backoff * 2, cfg.backoff_max)
-                        continue
-                    opened = True
-                    bad_run = 0
-                    if not rebase:
-                        anchor = None   # a rewind keeps the clock: t runs on across loops
-                    if ever_opened and src.live:
-                        tel.count("reconnects")
-                        log.warning("%s is back", src.name)
-                    if not ever_opened:
-                        report = getattr(src, "report", None)
-                        if report is not None and report.skipped:
-                            tel.count("skipped_lines", len(report.skipped))
-                    ever_opened = True
-                    self._set_state("running")
+                    opened = self._open_source(policy, clock, pacer)
+                    continue
                 r0 = time.perf_counter()
                 try:
                     item = src.read()
                 except Exception as exc:
-                    tel.count("source_errors")
                     if src.live:
-                        tries += 1
-                        problem = f"{src.name}: read failed ({exc})"
-                        self._rate.warn("read", "%s failed (%s); reconnecting", src.name, exc)
-                        self._close_source()
+                        self._reconnect(policy, f"{src.name}: read failed ({exc})", "read",
+                                        f"{src.name} failed ({exc})")
                         opened = False
-                        self._set_state("reconnecting")
-                        if not self._wait_backoff(backoff):
-                            return
-                        backoff = min(backoff * 2, cfg.backoff_max)
                         continue
+                    tel.count("source_errors")
                     log.warning("%s: read error (%s); treating it as the end of the file", src.name, exc)
                     item = None
                 r1 = time.perf_counter()
                 if item is None:
                     if src.live:
-                        tries += 1
-                        problem = f"{src.name}: opened but delivered no frame"
-                        self._rate.warn("end", "%s stopped delivering frames; reconnecting", src.name)
+                        self._reconnect(policy, f"{src.name}: opened but delivered no frame", "end",
+                                        f"{src.name} stopped delivering frames")
+                    elif cfg.loop and clock.started:
                         self._close_source()
-                        opened = False
-                        self._set_state("reconnecting")
-                        tel.count("source_errors")
-                        if not self._wait_backoff(backoff):
-                            return
-                        backoff = min(backoff * 2, cfg.backoff_max)
-                        continue
-                    if cfg.loop and last_t is not None:
-                        self._close_source()
-                        opened, rebase = False, True
+                        clock.rewind()
                         tel.count("loops")
-                        continue
-                    self.ended = True
-                    self._set_state("ended")
-                    return
-                try:
-                    raw_t, payload = item
-                    raw_t = float(raw_t)
-                except (TypeError, ValueError):
-                    raw_t, payload = float("nan"), None
+                    else:
+                        self.ended = True
+                        self._set_state("ended")
+                        return
+                    opened = False
+                    continue
+                raw_t, payload = _unpack(item)
                 ok = valid_image(payload) if src.kind == "images" else valid_landmarks(payload)
                 if not ok or not np.isfinite(raw_t):
                     tel.count("bad_frames")
-                    bad_run += 1
                     self._rate.warn("bad", "%s: bad frame skipped", src.name)
-                    problem = f"{src.name}: delivered only bad frames"
-                    if src.live and bad_run >= cfg.max_bad_in_row:
-                        log.warning("%s: %d bad frames in a row; reconnecting", src.name, bad_run)
+                    if policy.bad_frame(f"{src.name}: delivered only bad frames") and src.live:
+                        log.warning("%s: %d bad frames in a row; reconnecting", src.name, policy.bad_run)
                         self._close_source()
-                        opened = False
                         self._set_state("reconnecting")
+                        opened = False
                     continue
-                bad_run = 0
-                backoff = cfg.backoff_min
-                delivered = True
-                if src.live:
-                    t = r1 - self._t0
-                else:
-                    if rebase:
-                        # One frame interval (as the file itself spaced its frames) after the last.
-                        step = raw_step or self._step
-                        offset = (last_t + step) - raw_t if last_t is not None else 0.0
-                        rebase = False
-                    elif prev_raw is not None and raw_t > prev_raw:
-                        raw_step = raw_t - prev_raw
-                    prev_raw = raw_t
-                    t = raw_t + offset
-                if last_t is not None and t < last_t:
-                    t = last_t  # a source whose clock stepped back: keep every stage monotonic
-                available = r1
-                if src.paced:
-                    now = time.perf_counter()
-                    if anchor is None:
-                        anchor = (now, t)
-                    due = anchor[0] + (t - anchor[1]) / cfg.speed
-                    if due - now > cfg.max_gap_s:
-                        self._rate.warn("gap", "%s: a gap of %.3g s between frames; going on from the next frame",
-                                        src.name, (due - now) * cfg.speed)
-                        anchor, due = (now, t), now
-                    if due > now:
-                        # Wake early by the timer's usual lateness, so frames leave on schedule.
-                        if stop.wait(max(0.0, due - now - overshoot)):
-                            return
-                        late = time.perf_counter() - due
-                        overshoot = min(0.002, max(0.0, overshoot + 0.1 * late))
-                    elif now - due > cfg.late_reanchor_s:
-                        # Decoding fell behind real time: restart the clock here rather than
-                        # bursting the backlog out (a live show wants now, not catch-up).
-                        tel.count("late_frames")
-                        anchor, due = (now, t), now
-                    # The timer may wake a little before ``due`` (see overshoot): the frame is
-                    # available when it is released, so capture→send never reads negative.
-                    available = min(due, time.perf_counter())
+                policy.frame_ok()
+                t = clock.stamp(raw_t, r1 - self._t0)
+                available = self._pace(pacer, t) if src.paced else r1
                 tel.latency("capture", r1 - r0)
                 tel.event("captured")
                 if src.kind == "images" and self._would_wait_long(time.perf_counter()):
                     # Inference is busy for a while yet: this frame would age in the slot. Drop it
                     # now; the next one arrives about when inference is free (latency over rate).
                     tel.count("dropped_inference")
-                    last_t = t
                     continue
                 if src.kind == "landmarks":
                     payload = dataclasses.replace(payload, t=t)
-                last_t = t
                 out.put(Item(seq, t, payload, available))
                 seq += 1
+        except _CaptureEnds:
+            return
         finally:
             out.close()
+
+    def _open_source(self, policy: ReconnectPolicy, clock: SourceClock, pacer: Pacer) -> bool:
+        """Open the source: True when open; False after a failed try (and its back-off wait)."""
+        src, tel = self.source, self.telemetry
+        try:
+            src.open()
+        except Exception as exc:
+            if not src.live:
+                self._source_error(str(exc) or f"cannot open {src.name}")
+            self._reconnect(policy, problem_line(src.name, exc), "open", f"{src.name} unavailable ({exc})")
+            return False
+        if not clock.rewinding:
+            pacer.restart()     # a rewind keeps the schedule: t runs on across loops
+        if policy.opens and src.live:
+            tel.count("reconnects")
+            log.warning("%s is back", src.name)
+        if not policy.opens and isinstance(src, ReadsFile) and src.report.skipped:
+            tel.count("skipped_lines", len(src.report.skipped))
+        policy.opened()
+        self._set_state("running")
+        return True
+
+    def _reconnect(self, policy: ReconnectPolicy, problem: str, key: str, what: str) -> None:
+        """A live source failed (``problem``, one line; ``what`` for the log): close it, report it
+        down and wait the policy's back-off. Raises _CaptureEnds when stopped meanwhile."""
+        self._close_source()
+        self._set_state("reconnecting")
+        self.telemetry.count("source_errors")
+        delay = policy.failed(problem)
+        self._rate.warn(key, "%s; retrying in %.1f s", what, delay)
+        if self.stop_event.wait(delay):
+            raise _CaptureEnds
+
+    def _pace(self, pacer: Pacer, t: float) -> float:
+        """Hold the frame of time ``t`` until it is due; the instant it left. Raises _CaptureEnds
+        when stopped meanwhile."""
+        release = pacer.release(t)
+        if release is None:
+            raise _CaptureEnds
+        if release.late:
+            self.telemetry.count("late_frames")
+        if release.gap_s is not None:
+            self._rate.warn("gap", "%s: a gap of %.3g s between frames; going on from the next frame",
+                            self.source.name, release.gap_s)
+        return release.at
+
+    def _source_error(self, error: str) -> None:
+        """End the run with the source's own error (the user's input, exit 2)."""
+        self.error = error
+        self.source_failed = True
+        raise _CaptureEnds
 
     def _would_wait_long(self, now: float) -> bool:
         """True when the inference stage is expected to stay busy longer than ``max_wait_s``."""
@@ -602,8 +566,8 @@ class Pipeline:
     def _close_source(self) -> None:
         try:
             self.source.close()
-        except Exception:
-            pass
+        except Exception as exc:    # a device that fails while closing is already gone
+            self._rate.warn("close", "%s: closing failed (%s)", self.source.name, exc)
 
     def _drain(self, slot):
         """Items from a hand-off until it is closed, or until a stop with nothing waiting."""

@@ -1,35 +1,26 @@
 """Frame sources for the live pipeline: landmark replays, and cameras/videos/images via inference.
 
-A source hands out ``(t, payload)`` items one at a time: ``t`` in seconds of the source's own
-clock, ``payload`` a :class:`~core.landmarks.LandmarkFrame` (``kind == "landmarks"``, MediaPipe
-world/image frames) or a BGR ``uint8`` image (``kind == "images"``). Sources do no pacing, looping
-or retrying — the pipeline's capture stage does (``bridge.pipeline``), the same way for every
-source, so a test can inject any object with this interface:
-
-- ``open()``: acquire the device/file; raises :class:`SourceUnavailable` (or any exception) if it
-  cannot. Called again after a failure or, with ``--loop``, at the end of a file.
-- ``read()``: the next item, ``None`` at the end of the stream; may raise (a camera unplugged).
-- ``close()``.
-- ``live``: True for cameras — failures and end of stream mean *retry with back-off*, and ``t``
-  is replaced by the pipeline's wall clock. False for files — the end means stop (or loop).
-- ``paced``: True when the pipeline must release items at ``t / speed`` (files); False when the
-  device paces itself (cameras).
+Every source implements :class:`Source`: it hands out ``(t, payload)`` items one at a time and does
+no pacing, looping or retrying — the pipeline's capture stage does (``bridge.pipeline`` with the
+rules of ``bridge.capture``), the same way for every source, so a test can inject any object with
+this interface.
 """
 from __future__ import annotations
 
-import importlib
 import logging
 import math
 import os
 from pathlib import Path
-from typing import Any, Iterator, Protocol
+from typing import Any, Iterator, Literal, Protocol, runtime_checkable
 
 from posebridge import recordings
 from posebridge.core.landmarks import LandmarkFrame
 from posebridge.protocols import FormatError
 from posebridge.protocols.landmarks_file import ReadReport, load_landmarks
+from posebridge.ratelog import RateLog
 
 log = logging.getLogger("posebridge.sources")
+_rate = RateLog(log)     # a camera that fails each time it is closed: one line per period
 
 #: The bundled sample replayed when no camera opens (see recordings/NOTICE).
 SAMPLE_RECORDING = Path(recordings.__file__).resolve().parent / "sample.landmarks.jsonl"
@@ -42,15 +33,45 @@ class SourceUnavailable(Exception):
 
 
 class Source(Protocol):
+    """What the capture stage reads.
+
+    ``name``: the spec it was made from (``camera:0``, a path); logs and errors lead with it.
+    ``kind``: ``"landmarks"`` — payloads are :class:`~core.landmarks.LandmarkFrame` (MediaPipe
+    world/image frames); ``"images"`` — BGR ``uint8`` images, for the pipeline's estimator.
+    ``live``: True for cameras — a failure or the end of the stream means *retry with back-off*,
+    and ``t`` is replaced by the pipeline's wall clock; False for files — the end means stop (or
+    loop), a failure to open ends the run.
+    ``paced``: True when the pipeline must release items at ``t / speed`` of real time (files);
+    False when the device paces itself (cameras).
+    ``fps``: the source's frame rate (frames per second) when it states one, else None; its
+    interval spaces a loop's first frame after the last one until the file's own spacing is seen,
+    and it is the rate of untracked frames while a live source is away.
+    """
+
     name: str
-    kind: str
+    kind: Literal["landmarks", "images"]
     live: bool
     paced: bool
     fps: float | None
 
-    def open(self) -> None: ...
-    def read(self) -> tuple[float, Any] | None: ...
-    def close(self) -> None: ...
+    def open(self) -> None:
+        """Acquire the device/file; raises (:class:`SourceUnavailable` or any exception) when it
+        cannot. Called again after a failure or, with ``--loop``, at the end of a file."""
+
+    def read(self) -> tuple[float, Any] | None:
+        """The next ``(t, payload)``: ``t`` seconds on the source's own clock; None at the end of
+        the stream. May raise (a camera unplugged)."""
+
+    def close(self) -> None:
+        """Release the device/file; safe to call when not open."""
+
+
+@runtime_checkable
+class ReadsFile(Protocol):
+    """A source that parsed a file up front and kept a :class:`ReadReport` of the lines it
+    skipped (counted once as ``skipped_lines``)."""
+
+    report: ReadReport
 
 
 def is_camera(spec: str) -> bool:
@@ -87,7 +108,7 @@ class LandmarkReplay:
     file of one frame.
     """
 
-    kind = "landmarks"
+    kind: Literal["landmarks"] = "landmarks"
     live = False
     paced = True
 
@@ -139,7 +160,7 @@ class ImageSource:
     """A camera (``camera:N``), video file, image file or image folder, decoded by the inference
     package's ``bridge.inference.sources.open_frame_source(spec, fps)`` into ``(t, image_bgr)``."""
 
-    kind = "images"
+    kind: Literal["images"] = "images"
 
     def __init__(self, spec: str, fps: float | None = None):
         self.name = spec
@@ -151,12 +172,12 @@ class ImageSource:
     def open(self) -> None:
         self.close()
         try:
-            mod = importlib.import_module("posebridge.inference.sources")
-            opener = mod.open_frame_source
-        except (ImportError, AttributeError) as exc:
+            # Here, not at the top: OpenCV loads only when images are read.
+            from posebridge.inference import sources as frames
+        except ImportError as exc:
             raise SourceUnavailable(f"cannot read {self.name}: video/camera input is not available in this "
                                     f"install (posebridge.inference.sources: {exc})") from None
-        self._it = iter(opener(self.name, self.fps))
+        self._it = iter(frames.open_frame_source(self.name, self.fps))
 
     def read(self) -> tuple[float, Any] | None:
         if self._it is None:
@@ -169,12 +190,12 @@ class ImageSource:
 
     def close(self) -> None:
         it, self._it = self._it, None
-        close = getattr(it, "close", None)
+        close = getattr(it, "close", None)     # a generator's; a plain iterator has none
         if close is not None:
             try:
                 close()
-            except Exception:  # a device that fails while closing is already gone
-                pass
+            except Exception as exc:  # a device that fails while closing is already gone
+                _rate.warn("close", "%s: closing failed (%s); released anyway", self.name, exc)
 
 
 def video_rate(spec: str) -> float | None:
@@ -183,16 +204,20 @@ def video_rate(spec: str) -> float | None:
     if is_camera(spec) or is_landmark_file(spec):
         return None
     try:
+        import cv2
+
         from posebridge.inference.sources import source_kind
+    except ImportError:         # no inference package or OpenCV in this install
+        return None
+    try:
         if source_kind(spec) != "video":
             return None
-        import cv2
         cap = cv2.VideoCapture(spec)
         try:
             native = cap.get(cv2.CAP_PROP_FPS)
         finally:
             cap.release()
-    except Exception:       # no inference package or OpenCV here, a file OpenCV cannot open
+    except (OSError, ValueError, cv2.error):   # a path the OS refuses, a file OpenCV cannot open
         return None
     return float(native) if native and native > 0 and math.isfinite(native) else None
 
@@ -219,8 +244,6 @@ def load_estimator(mode: str | None, threads: int | None, provider: str | None, 
 
 def probe_camera(index: int = 0, fps: float | None = None) -> tuple[bool, str]:
     """Whether ``camera:index`` opens and delivers a frame; (ok, reason when not)."""
-    # OpenCV prints backend warnings for a missing camera: the answer "no" is enough here.
-    os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
     src = ImageSource(f"camera:{index}", fps)
     try:
         src.open()
