@@ -7,10 +7,9 @@
   With ``append``, both add to an existing journal: the new frames' ``t`` continue one frame
   interval after its last frame (readers skip frames whose ``t`` goes backwards).
 - ``.vrma`` / ``.vrm`` / ``.bvh``: poses kept in memory and written once, on stop, by writers that
-  write atomically (a temporary file and a rename: the path holds either its old content or the
-  complete new file). The writers (``protocols.vrma.write_vrma``,
-  ``protocols.vrm_bake.write_baked_vrm``, ``protocols.bvh.write_bvh``) are imported when the
-  recorder is created, so a missing writer is reported before the run starts, not at its end.
+  write atomically (``protocols.files.write_atomic``: a temporary file and a rename, the path holds
+  either its old content or the complete new file): ``protocols.vrma.write_vrma``,
+  ``protocols.vrm_bake.write_baked_vrm``, ``protocols.bvh.write_bvh``.
 
 Whether a path may be recorded to at all (an existing file, an input) is the command's check
 (``bridge.errors.check_output``); recorders replace or append as they are told.
@@ -18,7 +17,6 @@ Whether a path may be recorded to at all (an existing file, an input) is the com
 from __future__ import annotations
 
 import dataclasses
-import importlib
 import os
 from pathlib import Path
 from typing import Callable
@@ -26,15 +24,25 @@ from typing import Callable
 from posebridge.core.landmarks import LandmarkFrame
 from posebridge.core.pose import Pose
 from posebridge.core.skeleton import Skeleton
-from posebridge.protocols import FormatError
+from posebridge.protocols import FormatError, UserError
+from posebridge.protocols.bvh import write_bvh
 from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal
 from posebridge.protocols.pose_file import PoseHeader, PoseJournal
+from posebridge.protocols.vrm_bake import check_bakeable, write_baked_vrm
+from posebridge.protocols.vrma import write_vrma
 
 SUFFIXES = (".landmarks.jsonl", ".pose.jsonl", ".vrma", ".vrm", ".bvh")
 
 
-class RecorderError(FormatError):
-    """A ``--record`` path that cannot be recorded; one line for the user."""
+class RecorderError(UserError):
+    """A ``--record`` path that cannot be recorded (a folder not writable, a journal of another
+    kind to append to, …); one line for the user."""
+
+
+def pose_header(*, mirror: bool, avatar_label: str) -> PoseHeader:
+    """The header every pose stream of a run starts with: a ``.pose.jsonl`` recording's line 1 and
+    the WebSocket hello (which adds the run's live facts to it)."""
+    return PoseHeader(mirror=mirror, avatar=avatar_label)
 
 
 def kind_of(path: str | os.PathLike) -> str:
@@ -112,17 +120,9 @@ class PoseRecorder(_JournalRecorder):
         self.frames += 1
 
 
-def _writer(module: str, name: str, what: str) -> Callable:
-    try:
-        return getattr(importlib.import_module(module), name)
-    except (ImportError, AttributeError):
-        raise RecorderError(f"cannot record {what}: this install has no {module}.{name} "
-                            f"(record a .pose.jsonl and convert it later)") from None
-
-
 class AnimationRecorder:
     """Collects poses and writes them on :meth:`close` with ``write(path, poses)``, a writer that
-    writes atomically itself (``protocols.glb.write_atomic``), so the file is written once.
+    writes atomically itself (``protocols.files.write_atomic``), so the file is written once.
 
     Nothing is written for a run that solved no frame (a file with no frames is no animation).
     """
@@ -179,24 +179,20 @@ def make_recorders(paths: list[str], *, skeleton: Skeleton, avatar, avatar_label
             if kind == ".landmarks.jsonl":
                 made[p] = LandmarkRecorder(p, LandmarkHeader(fps=fps, source=source), append, step)
             elif kind == ".pose.jsonl":
-                made[p] = PoseRecorder(p, PoseHeader(mirror=mirror, avatar=avatar_label), append, step)
+                made[p] = PoseRecorder(p, pose_header(mirror=mirror, avatar_label=avatar_label), append, step)
             elif kind == ".vrma":
-                write_vrma = _writer("posebridge.protocols.vrma", "write_vrma", p)
-                made[p] = AnimationRecorder(p, lambda path, poses, w=write_vrma: w(path, poses, skeleton))
+                made[p] = AnimationRecorder(p, lambda path, poses: write_vrma(path, poses, skeleton))
             elif kind == ".bvh":
-                write_bvh = _writer("posebridge.protocols.bvh", "write_bvh", p)
-                made[p] = AnimationRecorder(p, lambda path, poses, w=write_bvh: w(path, poses, skeleton))
+                made[p] = AnimationRecorder(p, lambda path, poses: write_bvh(path, poses, skeleton))
             else:
                 if avatar is None:
                     raise RecorderError(f"cannot record {p}: a baked .vrm needs --avatar FILE.vrm "
                                         f"(or the bundled mannequin, which this install lacks)")
-                bake = _writer("posebridge.protocols.vrm_bake", "write_baked_vrm", p)
-                from posebridge.protocols.vrm_bake import check_bakeable
                 try:
                     check_bakeable(avatar)   # now, not at stop: a refused avatar must not cost a session
                 except FormatError as exc:
                     raise RecorderError(f"cannot record {p}: {exc}") from None
-                made[p] = AnimationRecorder(p, lambda path, poses, w=bake: w(path, avatar, poses))
+                made[p] = AnimationRecorder(p, lambda path, poses: write_baked_vrm(path, avatar, poses))
     except RecorderError:
         for r in made.values():
             r.close()

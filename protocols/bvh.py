@@ -23,9 +23,8 @@ from posebridge.core import quat
 from posebridge.core.pose import Pose
 from posebridge.core.skeleton import Skeleton
 from posebridge.protocols import FormatError
-from posebridge.protocols.glb import write_atomic
-from posebridge.protocols.limits import read_bytes
-from posebridge.protocols.vrma import pose_tracks
+from posebridge.protocols.files import read_bytes, write_atomic
+from posebridge.protocols.tracks import pose_tracks
 
 #: posebridge's BVH unit: centimetres per metre.
 CM_PER_M = 100.0
@@ -93,8 +92,13 @@ MAX_BVH = 256 << 20
 
 
 def read_bvh(path: str | os.PathLike) -> BvhClip:
-    """Parse a BVH file. Raises FormatError with the line number for anything malformed."""
-    text = read_bytes(path, MAX_BVH, "BVH file").decode("utf-8", errors="replace")
+    """A BVH file (a regular file of at most ``MAX_BVH`` bytes), parsed by :func:`parse_bvh`."""
+    return parse_bvh(read_bytes(path, MAX_BVH, "BVH file").decode("utf-8", errors="replace"), str(path))
+
+
+def parse_bvh(text: str, path: str = "BVH") -> BvhClip:
+    """Parse BVH text; ``path`` names it in errors. Raises FormatError with the line number for
+    anything malformed."""
     m = re.search(r"^\s*MOTION\s*$", text, flags=re.MULTILINE)
     if m is None:
         raise FormatError(f"{path}: not a BVH file (no MOTION section)")

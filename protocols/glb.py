@@ -8,12 +8,11 @@ import json
 import os
 import struct
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
 from posebridge.protocols import FormatError
-from posebridge.protocols.limits import MAX_GLB, read_bytes
+from posebridge.protocols.files import MAX_GLB, read_bytes
 
 MAGIC = 0x46546C67  # "glTF"
 CHUNK_JSON = 0x4E4F534A
@@ -95,7 +94,7 @@ def parse_glb(data: bytes, name: str = "file") -> Glb:
 
 
 def read_glb(path: str | os.PathLike) -> Glb:
-    """A GLB file (a regular file of at most ``limits.MAX_GLB`` bytes)."""
+    """A GLB file (a regular file of at most ``files.MAX_GLB`` bytes)."""
     return parse_glb(read_bytes(path, MAX_GLB, "GLB/VRM file"), str(path))
 
 
@@ -136,22 +135,6 @@ def check_layout(glb: Glb, name: str = "file") -> None:
         stride = views[vi].get("byteStride") or item
         if not isinstance(stride, int) or stride < item or off + stride * (count - 1) + item > views[vi]["byteLength"]:
             raise FormatError(f"{name}: accessor {i} reads past its buffer view")
-
-
-def write_atomic(path: str | os.PathLike, data: bytes) -> None:
-    """Write a whole file via a temp file + rename, so readers never see half a file."""
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    tmp = p.with_name(f".{p.name}.tmp{os.getpid()}")
-    try:
-        with open(tmp, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, p)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
 
 
 @dataclass

@@ -3,24 +3,68 @@ frame so a crash (even ``kill -9``) loses at most the frame being written.
 
 A journal can be reopened to add frames to it (``append=True``): its header stays, and the
 caller continues its clock from :attr:`JournalEnd.last` (readers skip frames whose ``t`` goes
-backwards).
+backwards). Readers of either journal (landmarks, poses) tell what they skipped in a
+:class:`ReadReport`.
 """
 from __future__ import annotations
 
 import codecs
 import json
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Iterator
 
 from posebridge.protocols import FormatError
-from posebridge.protocols.limits import MAX_LINE, LineTooLong, open_regular, read_line
+from posebridge.protocols.files import MAX_LINE, LineTooLong, open_journal, open_regular, read_line, size_if_file
 
 
 def json_line(obj: dict) -> str:
     """One JSON Lines line (compact, ASCII, newline-terminated), as every journal writes it."""
     return json.dumps(obj, separators=(",", ":")) + "\n"
+
+
+class SkipList(list):
+    """A list that keeps its first ``CAP`` items and counts the rest in ``more``: a file of millions
+    of bad lines must not grow a report without bound."""
+
+    CAP = 1000
+
+    def __init__(self, items=()):
+        super().__init__()
+        self.more = 0
+        self.extend(items)
+
+    def append(self, item) -> None:
+        if len(self) < self.CAP:
+            super().append(item)
+        else:
+            self.more += 1
+
+    def extend(self, items) -> None:
+        for item in items:
+            self.append(item)
+
+
+@dataclass
+class ReadReport:
+    """What a reader skipped: ``(line_number, reason)`` pairs, 1-based line numbers (the first
+    ``SkipList.CAP`` of them; ``skipped.more`` counts the rest)."""
+
+    skipped: list[tuple[int, str]] = field(default_factory=SkipList)
+    truncated_tail: bool = False
+
+    def lines(self, path: str | os.PathLike, limit: int | None = None) -> list[str]:
+        """One line per skipped line (the first ``limit`` of them), then one line with the count
+        of the rest."""
+        limit = len(self.skipped) if limit is None else limit
+        more = max(0, len(self.skipped) - limit) + getattr(self.skipped, "more", 0)
+        out = [f"{path}:{n}: skipped: {why}" for n, why in self.skipped[:limit]]
+        if more:
+            out.append(f"{path}: skipped {more} more bad lines")
+        if self.truncated_tail:
+            out.append(f"{path}: last line is truncated (a crashed journal?); ignored")
+        return out
 
 
 @dataclass
@@ -115,24 +159,21 @@ class JsonlJournal:
 
     def __init__(self, path: str | os.PathLike, header: dict, append: bool = False):
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
         self.appended_to: JournalEnd | None = None
-        if append and self.path.is_file() and self.path.stat().st_size > 0:
+        if append and size_if_file(self.path) > 0:
             end = read_journal_end(self.path)
             for key in ("format", "version", *self.MATCH):
                 if end.header.get(key) != header.get(key):
                     raise FormatError(f"{self.path}: cannot append: its header has {key} "
                                       f"{end.header.get(key)!r}, this recording {header.get(key)!r}; "
                                       f"record to another file")
-            if end.keep < self.path.stat().st_size:
-                os.truncate(self.path, end.keep)
-            self._fh: IO[str] | None = open(self.path, "a", encoding="utf-8")
+            self._fh: IO[str] | None = open_journal(self.path, keep=end.keep)
             if end.needs_newline:
                 self._fh.write("\n")
             self.appended_to = end
             self._fh.flush()
         else:
-            self._fh = open(self.path, "w", encoding="utf-8")
+            self._fh = open_journal(self.path)
             self.write_obj(header)
 
     def write_obj(self, obj: dict) -> None:

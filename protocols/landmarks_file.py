@@ -23,8 +23,8 @@ from posebridge.core.face_landmarks import FaceLandmarks
 from posebridge.core.hand_landmarks import HandLandmarks
 from posebridge.core.landmarks import COUNT, IMAGE_RANGE, LandmarkFrame, as_rows, image_plausible
 from posebridge.protocols import FormatError
-from posebridge.protocols.journal import JsonlJournal
-from posebridge.protocols.limits import MAX_FILE, MAX_LINE, LineTooLong, open_regular, read_bytes, read_line
+from posebridge.protocols.files import MAX_FILE, MAX_LINE, LineTooLong, open_regular, read_bytes, read_line
+from posebridge.protocols.journal import JsonlJournal, ReadReport, SkipList
 
 FORMAT = "posebridge.landmarks"
 VERSION = 1
@@ -45,49 +45,6 @@ class LandmarkHeader:
             d["source"] = self.source
         d.update(self.extra)
         return d
-
-
-class SkipList(list):
-    """A list that keeps its first ``CAP`` items and counts the rest in ``more``: a file of millions
-    of bad lines must not grow a report without bound."""
-
-    CAP = 1000
-
-    def __init__(self, items=()):
-        super().__init__()
-        self.more = 0
-        self.extend(items)
-
-    def append(self, item) -> None:
-        if len(self) < self.CAP:
-            super().append(item)
-        else:
-            self.more += 1
-
-    def extend(self, items) -> None:
-        for item in items:
-            self.append(item)
-
-
-@dataclass
-class ReadReport:
-    """What a reader skipped: ``(line_number, reason)`` pairs, 1-based line numbers (the first
-    ``SkipList.CAP`` of them; ``skipped.more`` counts the rest)."""
-
-    skipped: list[tuple[int, str]] = field(default_factory=SkipList)
-    truncated_tail: bool = False
-
-    def lines(self, path: str | os.PathLike, limit: int | None = None) -> list[str]:
-        """One line per skipped line (the first ``limit`` of them), then one line with the count
-        of the rest."""
-        limit = len(self.skipped) if limit is None else limit
-        more = max(0, len(self.skipped) - limit) + getattr(self.skipped, "more", 0)
-        out = [f"{path}:{n}: skipped: {why}" for n, why in self.skipped[:limit]]
-        if more:
-            out.append(f"{path}: skipped {more} more bad lines")
-        if self.truncated_tail:
-            out.append(f"{path}: last line is truncated (a crashed journal?); ignored")
-        return out
 
 
 def _rows_to_json(rows: np.ndarray | None) -> list | None:

@@ -22,7 +22,8 @@ import numpy as np
 
 from posebridge.core.bones import BONES, effective_parent
 from posebridge.core.skeleton import DEFAULT_JOINTS, Skeleton, default_skeleton
-from posebridge.protocols.glb import BufferBuilder, Glb, write_atomic
+from posebridge.protocols.files import write_atomic
+from posebridge.protocols.glb import BufferBuilder, Glb
 
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 

@@ -9,7 +9,7 @@ import json
 import math
 import os
 from dataclasses import dataclass, field
-from pathlib import Path
+from typing import Iterator
 
 import numpy as np
 import orjson
@@ -17,9 +17,8 @@ import orjson
 from posebridge.core.bones import BY_NAME, POSE_MINIMUM
 from posebridge.core.pose import Pose
 from posebridge.protocols import FormatError
-from posebridge.protocols.journal import JsonlJournal, json_line
-from posebridge.protocols.landmarks_file import ReadReport
-from posebridge.protocols.limits import LineTooLong, open_regular, read_line
+from posebridge.protocols.journal import JsonlJournal, ReadReport, json_line
+from posebridge.protocols.files import LineTooLong, open_regular, read_line, write_new
 
 FORMAT = "posebridge.pose"
 VERSION = 1
@@ -99,40 +98,45 @@ def write_pose_file(path: str | os.PathLike, header: PoseHeader, t: np.ndarray, 
                     bones: tuple[str, ...], local: np.ndarray, hips: np.ndarray,
                     expressions: list[dict[str, float] | None] | None = None,
                     look_at: np.ndarray | None = None) -> None:
-    """A solved sequence as a pose file: byte for byte what ``PoseJournal`` writes pose by pose.
+    """Write :func:`pose_file_chunks` to ``path`` as they come (not atomically: see
+    ``files.write_new``). Raises OSError when the file cannot be written."""
+    write_new(path, pose_file_chunks(header, t, tracked, bones, local, hips, expressions, look_at))
+
+
+def pose_file_chunks(header: PoseHeader, t: np.ndarray, tracked: np.ndarray, bones: tuple[str, ...],
+                     local: np.ndarray, hips: np.ndarray, expressions: list[dict[str, float] | None] | None = None,
+                     look_at: np.ndarray | None = None) -> Iterator[bytes]:
+    """A solved sequence as a pose file's bytes, ``_CHUNK`` frames at a time: byte for byte what
+    ``PoseJournal`` writes pose by pose.
 
     t: ``(N,)`` seconds; tracked: ``(N,)``; bones: VRM 1.0 names of ``local`` ``(N, B, 4)`` local
     rotations ``[x, y, z, w]`` (VRM1 normalized); hips: ``(N, 3)`` hips positions in metres;
     expressions: per frame the ``Pose.expressions`` dict or None (None: no frame has a face);
     look_at: ``(N, 2)`` yaw, pitch degrees, NaN rows where a frame has none (None: no frame has).
-    Raises OSError when the file cannot be written.
     """
     n, bones = len(t), tuple(bones)
     t, tracked = np.asarray(t, dtype=np.float64), np.asarray(tracked, dtype=bool)
     local = np.asarray(local, dtype=np.float64).reshape(n, len(bones), 4)
     hips = np.asarray(hips, dtype=np.float64)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "wb") as fh:
-        fh.write(json_line(header.to_json()).encode("ascii"))
-        for s in range(0, n, _CHUNK):
-            e = min(s + _CHUNK, n)
-            # The roundings of pose_to_json, on the whole chunk (numpy's are elementwise).
-            ts = [round(x, 6) for x in t[s:e].tolist()]
-            rots, hp = np.round(local[s:e], 7), np.round(hips[s:e], 6)
-            fast = (_orjson_writes_as_json(rots) & _orjson_writes_as_json(hp)
-                    & _orjson_writes_as_json(np.array(ts)))
-            # Lists made frame by frame, so that they die young (a chunk's worth alive at once
-            # costs the garbage collector more than the formatting).
-            lines = []
-            for i, (tr, ok) in enumerate(zip(tracked[s:e].tolist(), fast.tolist())):
-                ex = None if expressions is None else _round_expressions(expressions[s + i])
-                la = None if look_at is None else _round_look_at(look_at[s + i])
-                if ok and (ex or la):   # the face's numbers too must lie where orjson and repr agree
-                    ok = bool(_orjson_writes_as_json(np.array([[*(ex or {}).values(), *(la or [])]]))[0])
-                obj = _frame_json(ts[i], tr, bones, rots[i].tolist(), hp[i].tolist(), ex, la)
-                lines.append(orjson.dumps(obj) + b"\n" if ok else json_line(obj).encode("ascii"))
-            fh.write(b"".join(lines))
+    yield json_line(header.to_json()).encode("ascii")
+    for s in range(0, n, _CHUNK):
+        e = min(s + _CHUNK, n)
+        # The roundings of pose_to_json, on the whole chunk (numpy's are elementwise).
+        ts = [round(x, 6) for x in t[s:e].tolist()]
+        rots, hp = np.round(local[s:e], 7), np.round(hips[s:e], 6)
+        fast = (_orjson_writes_as_json(rots) & _orjson_writes_as_json(hp)
+                & _orjson_writes_as_json(np.array(ts)))
+        # Lists made frame by frame, so that they die young (a chunk's worth alive at once
+        # costs the garbage collector more than the formatting).
+        lines = []
+        for i, (tr, ok) in enumerate(zip(tracked[s:e].tolist(), fast.tolist())):
+            ex = None if expressions is None else _round_expressions(expressions[s + i])
+            la = None if look_at is None else _round_look_at(look_at[s + i])
+            if ok and (ex or la):   # the face's numbers too must lie where orjson and repr agree
+                ok = bool(_orjson_writes_as_json(np.array([[*(ex or {}).values(), *(la or [])]]))[0])
+            obj = _frame_json(ts[i], tr, bones, rots[i].tolist(), hp[i].tolist(), ex, la)
+            lines.append(orjson.dumps(obj) + b"\n" if ok else json_line(obj).encode("ascii"))
+        yield b"".join(lines)
 
 
 def pose_from_json(obj) -> Pose:

@@ -31,10 +31,11 @@ from posebridge.core import quat
 from posebridge.core.frames import vrm1_to_vrm0_position, vrm1_to_vrm0_rotation
 from posebridge.core.pose import Pose
 from posebridge.protocols import FormatError
-from posebridge.protocols.glb import BufferBuilder, check_layout, write_atomic
+from posebridge.protocols.files import write_atomic
+from posebridge.protocols.glb import BufferBuilder, check_layout
+from posebridge.protocols.tracks import Tracks, add_animation, pose_tracks
 from posebridge.protocols.vrm import Avatar
 from posebridge.protocols.vrm_expressions import VRM0_PRESETS
-from posebridge.protocols.vrma import Tracks, add_animation, pose_tracks
 
 ANIMATION_NAME = "posebridge"
 

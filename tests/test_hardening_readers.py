@@ -32,7 +32,7 @@ from posebridge.protocols.glb import Glb, parse_glb, read_glb
 from posebridge.protocols.journal import read_journal_end
 from posebridge.protocols.landmarks_file import (ReadReport, read_landmark_arrays,
                                                  read_landmark_file_by_lines)
-from posebridge.protocols.limits import MAX_LINE
+from posebridge.protocols.files import MAX_LINE
 from posebridge.protocols.pose_file import read_pose_file
 from posebridge.protocols.vrm import load_avatar, node_transforms
 

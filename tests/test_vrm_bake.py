@@ -140,7 +140,7 @@ def _twisted_copy(src, dst, seed: int = 5, root_scale: float = 1.0) -> None:
     recomputed so every node keeps its rest world position (the same avatar, another rig);
     ``root_scale`` ≠ 1 also hangs the scene under a new scaled, turned root node."""
     from posebridge.core import quat
-    from posebridge.protocols.glb import write_atomic
+    from posebridge.protocols.files import write_atomic
     from posebridge.protocols.vrm import node_transforms
     g = read_glb(src)
     js = json.loads(json.dumps(g.json))

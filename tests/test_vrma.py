@@ -22,8 +22,9 @@ from posebridge.core.pose import Pose
 from posebridge.core.skeleton import default_skeleton
 from posebridge.protocols import FormatError
 from posebridge.protocols.glb import parse_glb, read_glb
+from posebridge.protocols.tracks import hips_tolerance_m, reduce_keys
 from posebridge.protocols.vrm import load_avatar
-from posebridge.protocols.vrma import build_vrma, hips_tolerance_m, reduce_keys, write_vrma
+from posebridge.protocols.vrma import build_vrma, write_vrma
 
 SK = default_skeleton()
 

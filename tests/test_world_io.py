@@ -19,7 +19,7 @@ from posebridge.core.solver import F_LEG_CHAIN, Solver, SolverConfig
 from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal
 from posebridge.protocols.pose_file import read_pose_file
 from posebridge.protocols.vrm import load_avatar
-from posebridge.protocols.vrma import hips_tolerance_m
+from posebridge.protocols.tracks import hips_tolerance_m
 from test_run import Receiver, _get, _read_banner, _start, _stop
 from test_vmc import OscDump, _frames
 from world_eval import Camera, observe, person_leg, scene, write_walk
