@@ -24,12 +24,11 @@ from posebridge import sources as src
 from posebridge.avatars import DEFAULT_AVATAR, avatar_file, resolve
 from posebridge.errors import USER_ERROR_EXIT, UserError, check_output
 from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
-from posebridge.recorders import kind_of, make_recorders
+from posebridge.recorders import kind_of, make_recorders, pose_header
 from posebridge.solving import (FacePoses, FaceSolver, build_solver, calibrate_answer, calibrate_face_answer,
                                 camera_report, face_config, hands_config, world_config)
 from posebridge.telemetry import Telemetry
 from posebridge.core.solver import SolverConfig
-from posebridge.protocols.pose_file import PoseHeader
 
 log = logging.getLogger("posebridge.run")
 
@@ -293,7 +292,7 @@ def run_main(args: argparse.Namespace) -> int:
         ws = None
         vmc_status = (lambda: {"vmc": vmc.status()}) if vmc_targets else (lambda: {})
         if not s.no_ws:
-            hello = PoseHeader(mirror=s.mirror, avatar=label).to_json()
+            hello = pose_header(mirror=s.mirror, avatar_label=label).to_json()   # the recordings' header too
             hello["source"] = Path(source.name).name   # a name only: a web page must not learn local paths
             # The viewer applies hips motion relative to the solver's rest hips (another avatar
             # height must not float or sink).
