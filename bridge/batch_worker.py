@@ -20,7 +20,7 @@ import numpy as np
 from posebridge.errors import UserError
 
 #: Temporary names the writers use beside an output until it is complete (bridge/convert.py
-#: atomic_path, protocols/glb.py write_atomic); what an interrupted worker may leave.
+#: atomic_path, protocols/files.py atomic_path); what an interrupted worker may leave.
 TEMP_PATTERNS = (".{name}.partial-*", ".{name}.tmp*")
 
 
