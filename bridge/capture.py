@@ -10,9 +10,11 @@ threads or sleeping:
 - :class:`Pacer` releases the frames of a paced source (a file) at ``t / speed`` of real time.
 - :class:`ReconnectPolicy` says how long a live source (a camera) waits before the next try, when
   a run of bad frames means "reconnect", and when a source that never delivered is given up.
+- :class:`UntrackedFill` times the untracked frames that keep the outputs streaming while a live
+  source is away (the solve stage asks it).
 
-The stage itself (``bridge.pipeline.Pipeline._capture_loop``) reads, validates and hands off; it
-owns no timing rule of its own.
+The stages themselves (``bridge.pipeline.Pipeline._capture_loop``, ``_solve_loop``) read,
+validate and hand off; they own no timing rule of their own.
 """
 from __future__ import annotations
 
@@ -202,3 +204,36 @@ class ReconnectPolicy:
             return None
         tries = f"{self.tries} {'try' if self.tries == 1 else 'tries'}"
         return f"{self.problem} (gave up after {tries} in {self.give_up_s:g} s)"
+
+
+class UntrackedFill:
+    """When the solve stage makes an untracked frame while a live source is down, so that every
+    output keeps streaming at ``step`` seconds (1 / the output rate) and the avatar holds, then
+    eases to rest.
+
+    Frames are due on a steady grid from the last instant the source was seen up, so the first
+    untracked frame comes as soon as it is seen down. A stage that was late for a while gets two
+    frames of catch-up at most (the grid restarts one step before now), never a burst.
+    """
+
+    #: The shortest wait for input (seconds): polling the next due frame closer than this is moot.
+    MIN_WAIT = 0.0005
+
+    def __init__(self, step: float):
+        self.step = step
+        self._next = 0.0        # clock instant the next untracked frame is due
+
+    def timeout(self, now: float) -> float:
+        """How long to wait for input at ``now`` before asking :meth:`due` again."""
+        return min(self.step, max(self.MIN_WAIT, self._next - now))
+
+    def due(self, now: float, down: bool) -> bool:
+        """No input came by ``now``; whether to make an untracked frame (``down``: the source is
+        away)."""
+        if not down:
+            self._next = now
+            return False
+        if now < self._next:
+            return False
+        self._next = max(self._next + self.step, now - self.step)
+        return True

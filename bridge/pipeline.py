@@ -46,7 +46,7 @@ import numpy as np
 
 from posebridge.core.hand_landmarks import COUNT as HAND_COUNT, HandLandmarks
 from posebridge.core.landmarks import COUNT, LandmarkFrame
-from posebridge.capture import Pacer, ReconnectPolicy, SourceClock, SourceState, problem_line
+from posebridge.capture import Pacer, ReconnectPolicy, SourceClock, SourceState, UntrackedFill, problem_line
 from posebridge.core.pose import Pose
 from posebridge.ratelog import RateLog
 from posebridge.sources import ReadsFile, Source
@@ -618,14 +618,12 @@ class Pipeline:
     def _solve_loop(self) -> None:
         tel, cfg = self.telemetry, self.config
         live = self.source.live
+        fill = UntrackedFill(self._out_step)
         last_t = -float("inf")
-        next_synth = 0.0      # perf_counter time of the next untracked frame while the camera is away
         seq = 0
         try:
             while True:
-                timeout = 0.05
-                if live:
-                    timeout = min(self._out_step, max(0.0005, next_synth - time.perf_counter()))
+                timeout = fill.timeout(time.perf_counter()) if live else 0.05
                 self._take_calibration()
                 try:
                     item = self._landmarks.get(timeout)
@@ -635,15 +633,11 @@ class Pipeline:
                 if item is None:
                     if self.stop_event.is_set():
                         return
-                    down = self._source_down.is_set() or now - self._last_input > cfg.stall_s
-                    if not (live and down):
-                        next_synth = now
+                    down = live and (self._source_down.is_set() or now - self._last_input > cfg.stall_s)
+                    if not fill.due(now, down):
                         continue
-                    if now < next_synth:
-                        continue
-                    # The camera is away: keep the outputs alive with untracked frames on a steady
-                    # clock, so the solver holds the last pose and then eases to rest.
-                    next_synth = max(next_synth + self._out_step, now - self._out_step)
+                    # The camera is away: an untracked frame, so the solver holds the last pose
+                    # and then eases to rest while the outputs keep streaming.
                     frame = LandmarkFrame(max(now - self._t0, last_t), None)
                     item = Item(-1, frame.t, frame, now, synthetic=True)
                     tel.count("untracked_filled")

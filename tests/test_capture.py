@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from posebridge.capture import Pacer, ReconnectPolicy, SourceClock, problem_line
+from posebridge.capture import Pacer, ReconnectPolicy, SourceClock, UntrackedFill, problem_line
 from posebridge.sources import SAMPLE_RECORDING, ImageSource, LandmarkReplay, ReadsFile
 
 
@@ -233,6 +233,50 @@ def test_a_run_of_bad_frames_means_reconnect_and_counts_again_after_the_open():
 ])
 def test_problem_line(exc, line):
     assert problem_line("camera:5", exc) == line
+
+
+# ---- UntrackedFill -------------------------------------------------------------------------------
+
+def _fill_times(fill: UntrackedFill, polls, down_from: float) -> list[float]:
+    return [now for now in polls if fill.due(now, down=now >= down_from)]
+
+
+def test_untracked_frames_come_at_the_output_rate_from_the_moment_the_source_is_down():
+    """Polled every millisecond, up until 9.999 s and down from 10.0 s, 30 fps out: the first
+    untracked frame at once, then one per 1/30 s step of the grid that starts at the last instant
+    the source was seen up — each at the first poll on or after its grid point: 31 by 10.999 s."""
+    step = 1 / 30
+    fill = UntrackedFill(step)
+    polls = [9.5 + k / 1000 for k in range(1500)]      # 9.5 … 10.999 s
+    got = _fill_times(fill, polls, down_from=10.0)
+    grid = [9.999 + k * step for k in range(1, 31)]
+    assert len(got) == 31 and got[0] == pytest.approx(10.0)
+    assert all(g - 1e-9 <= t < g + 0.001 + 1e-9 for t, g in zip(got[1:], grid)), got
+
+
+def test_a_late_solve_stage_gets_two_catch_up_frames_not_a_burst():
+    """Filling at 30 fps, then the stage stalls 0.5 s: the grid restarts one step before now, so
+    it makes the frame due and two to catch up (the last due exactly now), then goes on one
+    step apart — not the 15 it missed."""
+    step = 1 / 30
+    fill = UntrackedFill(step)
+    assert not fill.due(9.99, down=False)
+    assert fill.due(10.0, down=True)
+    assert not fill.due(10.01, down=True) and fill.due(9.99 + 2 * step, down=True)
+    assert [fill.due(10.5, down=True) for _ in range(4)] == [True, True, True, False]
+    assert not fill.due(10.5 + step - 1e-6, down=True) and fill.due(10.5 + step, down=True)
+
+
+def test_the_fill_waits_for_input_until_its_next_frame():
+    """Up: wait at most one output step (then look again whether the source went down). Down:
+    wait until the next frame is due, but never less than MIN_WAIT."""
+    step = 1 / 30
+    fill = UntrackedFill(step)
+    fill.due(5.0, down=False)
+    assert fill.timeout(5.0) == UntrackedFill.MIN_WAIT
+    assert fill.due(5.0, down=True)
+    assert fill.timeout(5.01) == pytest.approx(step - 0.01)
+    assert fill.timeout(4.0) == pytest.approx(step)
 
 
 # ---- the sources' protocol -----------------------------------------------------------------------
