@@ -297,8 +297,8 @@ def test_convert_and_batch_take_no_hands():
 
 
 def test_a_bad_hands_setting_is_one_line(tmp_path):
-    from posebridge.protocols import FormatError
-    with pytest.raises(FormatError, match=r"setting 'hands' must be bool, not 'no'"):
+    from posebridge.errors import UserError     # a config error is one line for the user (ConfigError)
+    with pytest.raises(UserError, match=r"setting 'hands' must be bool, not 'no'"):
         _run_settings([], 'hands = "no"\n', tmp_path)
 
 
