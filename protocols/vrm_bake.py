@@ -7,9 +7,9 @@ and its data is appended to the existing BIN buffer.
 Frames of reference: poses are VRM1 normalized (+Y up, faces +Z, metres). The animation is in the
 file's own node space: for each bone ``raw = P⁻¹ · n · P · R`` (P = the bone node's parent's rest
 WORLD rotation, R = the bone's rest LOCAL rotation, n = the normalized local rotation), which is
-how three-vrm maps normalized to raw bones. A VRM 0.x model faces −Z: rotations and the hips
-position are first turned with ``core.frames.vrm1_to_vrm0_rotation/position``. The hips position
-(normalized world, metres) becomes the hips node's translation in its parent's space.
+how three-vrm maps normalized to raw bones; a VRM 0.x model faces −Z, so rotations and the hips
+position are first turned by its loader (``protocols.vrm.Avatar.raw_rotations``). The hips
+position (normalized world, metres) becomes the hips node's translation in its parent's space.
 
 The face: the poses' expression weights drive the avatar's own expression binds as morph target
 ``weights`` channels, one per mesh node that a bound expression reaches — VRM 1.0
@@ -27,15 +27,13 @@ import os
 
 import numpy as np
 
-from posebridge.core import quat
-from posebridge.core.frames import vrm1_to_vrm0_position, vrm1_to_vrm0_rotation
 from posebridge.core.pose import Pose
 from posebridge.protocols import FormatError
 from posebridge.protocols.files import write_atomic
 from posebridge.protocols.glb import BufferBuilder, check_layout
 from posebridge.protocols.tracks import Tracks, add_animation, pose_tracks
 from posebridge.protocols.vrm import Avatar
-from posebridge.protocols.vrm_expressions import VRM0_PRESETS
+from posebridge.protocols.vrm_expressions import expression_binds
 
 ANIMATION_NAME = "posebridge"
 
@@ -48,52 +46,6 @@ def _trs(node: dict, local_rotation: np.ndarray) -> None:
     node["translation"] = [float(v) for v in m[:3, 3]]
     node["rotation"] = [float(v) for v in local_rotation]
     node["scale"] = [float(v) for v in np.linalg.norm(m[:3, :3], axis=0)]
-
-
-def expression_binds(gltf: dict) -> dict[str, tuple[bool, list[tuple[int, int, float]]]]:
-    """The avatar's morph target binds by expression name (VRM 1.0 names for presets): name →
-    (is binary, [(node, morph target index, weight 0–1)]). Binds that point at no mesh node or at a
-    target the mesh lacks are left out (the validator and the players ignore them too)."""
-    nodes, meshes = gltf.get("nodes", []), gltf.get("meshes", [])
-
-    def targets(node: int) -> int:
-        if not (isinstance(node, int) and 0 <= node < len(nodes)):
-            return 0
-        m = nodes[node].get("mesh")
-        if not (isinstance(m, int) and 0 <= m < len(meshes)):
-            return 0
-        prims = meshes[m].get("primitives") or [{}]
-        return len(prims[0].get("targets") or [])
-
-    out: dict[str, tuple[bool, list[tuple[int, int, float]]]] = {}
-    ext = gltf.get("extensions") or {}
-    if isinstance(ext.get("VRMC_vrm"), dict):
-        exprs = ext["VRMC_vrm"].get("expressions") or {}
-        for group in ("preset", "custom"):
-            for name, e in (exprs.get(group) or {}).items():
-                binds = [(b.get("node"), b.get("index"), b.get("weight", 1.0)) for b in e.get("morphTargetBinds") or []
-                         if isinstance(b, dict)]
-                out[name] = (bool(e.get("isBinary", False)), binds)
-    elif isinstance(ext.get("VRM"), dict):
-        by_mesh: dict[int, list[int]] = {}
-        for i, n in enumerate(nodes):
-            if isinstance(n.get("mesh"), int):
-                by_mesh.setdefault(n["mesh"], []).append(i)
-        groups = (ext["VRM"].get("blendShapeMaster") or {}).get("blendShapeGroups") or []
-        for g in groups:
-            if not isinstance(g, dict):
-                continue
-            preset = str(g.get("presetName") or "unknown").lower()
-            name = VRM0_PRESETS.get(preset) or (str(g["name"]) if g.get("name") else None)
-            if name is None or name in out:
-                continue
-            binds = [(node, b.get("index"), b.get("weight", 100.0) / 100.0) for b in g.get("binds") or []
-                     if isinstance(b, dict) and isinstance(b.get("weight", 100.0), (int, float))
-                     for node in by_mesh.get(b.get("mesh"), [])]
-            out[name] = (bool(g.get("isBinary", False)), binds)
-    return {name: (binary, [(n, i, float(w)) for n, i, w in binds
-                            if isinstance(i, int) and 0 <= i < targets(n) and isinstance(w, (int, float))])
-            for name, (binary, binds) in out.items()}
 
 
 def _morph_channels(gltf: dict, tracks: Tracks) -> list[tuple[int, str, np.ndarray, np.ndarray]]:
@@ -136,27 +88,11 @@ def bake(avatar: Avatar, poses: list[Pose], fps: float | None = None):
     """The baked avatar as a :class:`protocols.glb.Glb` (see the module docstring)."""
     skel = avatar.skeleton
     tracks = pose_tracks(poses, skel, fps)
-    n = tracks.rotations
-    hips = tracks.hips
-    if avatar.version == 0:
-        n = vrm1_to_vrm0_rotation(n)
-        hips = vrm1_to_vrm0_position(hips)
     gltf = copy.deepcopy(avatar.glb.json)
-    nodes_idx = np.array([avatar.bone_nodes[b] for b in skel.names])
-    parent = avatar.parent[nodes_idx]
-    # Rest world rotation of each bone node's parent node (identity for a scene root); columns
-    # normalised first so that a scaled ancestor does not leak into the rotation.
-    M = avatar.node_world[np.maximum(parent, 0), :3, :3]
-    P = quat.from_matrix(M / np.linalg.norm(M, axis=-2, keepdims=True))
-    P[parent < 0] = quat.IDENTITY
-    R = avatar.local_rotation[nodes_idx]
-    raw = quat.mul(quat.mul(quat.conj(P), n), quat.mul(P, R))
-    # Hips: normalized world position → the hips node's parent space (scale included).
+    nodes_idx = avatar.skeleton_nodes
+    raw = avatar.raw_rotations(tracks.rotations)
+    hips = avatar.raw_hips_translation(tracks.hips)
     h = skel.index["hips"]
-    ph = int(parent[h])
-    if ph >= 0:
-        inv = np.linalg.inv(avatar.node_world[ph])
-        hips = hips @ inv[:3, :3].T + inv[:3, 3]
     for node in nodes_idx:
         _trs(gltf["nodes"][node], avatar.local_rotation[node])
 

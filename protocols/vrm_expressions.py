@@ -9,10 +9,9 @@ from __future__ import annotations
 
 from posebridge.core.face_expressions import ExpressionTarget
 from posebridge.protocols.vrm import version_of
-from posebridge.protocols.vrm0 import VRM0_PRESETS  # re-exported while vmc_in and vrm_bake import it here
 from posebridge.protocols.vrm_version import Bind, VrmExpressionsError
 
-__all__ = ["Bind", "VRM0_PRESETS", "VrmExpressionsError", "expression_binds", "parse"]
+__all__ = ["Bind", "VrmExpressionsError", "expression_binds", "parse"]
 
 
 def parse(gltf: dict) -> ExpressionTarget:
