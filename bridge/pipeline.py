@@ -40,7 +40,7 @@ import time
 from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Generic, Iterable, Protocol, TypeVar
+from typing import Any, Callable, Generic, Iterable, NoReturn, Protocol, TypeVar
 
 import numpy as np
 
@@ -63,6 +63,11 @@ class Closed(Exception):
 
 class _CaptureEnds(Exception):
     """The capture stage ends here: stopped during a wait, or the source failed for good."""
+
+
+class _Reopen(Exception):
+    """The capture stage opens its source again: a live source's back-off is over, or a file
+    rewinds for ``loop``."""
 
 
 class LatestSlot(Generic[T]):
@@ -430,7 +435,7 @@ class Pipeline:
         self.telemetry.set_info(source_state=state)
 
     def _capture_loop(self, out: LatestSlot[Item]) -> None:
-        """open → read → validate → re-time → pace → hand off. A live source that fails is
+        """open → read → check → re-time → pace → hand off. A live source that fails is
         reconnected through one :class:`ReconnectPolicy`; a file ends the run (or rewinds)."""
         src, cfg, tel = self.source, self.config, self.telemetry
         policy = ReconnectPolicy(src.name, cfg.backoff_min, cfg.backoff_max, cfg.max_bad_in_row,
@@ -444,48 +449,29 @@ class Pipeline:
                 why = policy.give_up(time.perf_counter() - self._t0)
                 if why is not None:
                     self._source_error(why)
-                if not opened:
-                    opened = self._open_source(policy, clock, pacer)
-                    continue
-                r0 = time.perf_counter()
                 try:
-                    item = src.read()
-                except Exception as exc:
-                    if src.live:
-                        self._reconnect(policy, f"{src.name}: read failed ({exc})", "read",
-                                        f"{src.name} failed ({exc})")
-                        opened = False
-                        continue
-                    tel.count("source_errors")
-                    log.warning("%s: read error (%s); treating it as the end of the file", src.name, exc)
-                    item = None
-                r1 = time.perf_counter()
-                if item is None:
-                    if src.live:
-                        self._reconnect(policy, f"{src.name}: opened but delivered no frame", "end",
-                                        f"{src.name} stopped delivering frames")
-                    elif cfg.loop and clock.started:
+                    if not opened:
+                        self._open_source(policy, clock, pacer)
+                        opened = True
+                    r0 = time.perf_counter()
+                    item = self._read_source(policy)
+                    r1 = time.perf_counter()
+                    if item is None:                    # the end of a file
+                        if not (cfg.loop and clock.started):
+                            self.ended = True
+                            self._set_state("ended")
+                            return
                         self._close_source()
                         clock.rewind()
                         tel.count("loops")
-                    else:
-                        self.ended = True
-                        self._set_state("ended")
-                        return
+                        raise _Reopen
+                    frame = self._checked(item, policy)
+                except _Reopen:
                     opened = False
                     continue
-                raw_t, payload = _unpack(item)
-                ok = valid_image(payload) if src.kind == "images" else valid_landmarks(payload)
-                if not ok or not np.isfinite(raw_t):
-                    tel.count("bad_frames")
-                    self._rate.warn("bad", "%s: bad frame skipped", src.name)
-                    if policy.bad_frame(f"{src.name}: delivered only bad frames") and src.live:
-                        log.warning("%s: %d bad frames in a row; reconnecting", src.name, policy.bad_run)
-                        self._close_source()
-                        self._set_state("reconnecting")
-                        opened = False
+                if frame is None:
                     continue
-                policy.frame_ok()
+                raw_t, payload = frame
                 t = clock.stamp(raw_t, r1 - self._t0)
                 available = self._pace(pacer, t) if src.paced else r1
                 tel.latency("capture", r1 - r0)
@@ -504,8 +490,9 @@ class Pipeline:
         finally:
             out.close()
 
-    def _open_source(self, policy: ReconnectPolicy, clock: SourceClock, pacer: Pacer) -> bool:
-        """Open the source: True when open; False after a failed try (and its back-off wait)."""
+    def _open_source(self, policy: ReconnectPolicy, clock: SourceClock, pacer: Pacer) -> None:
+        """Open the source. A live source that refuses is retried after the policy's back-off
+        (raises _Reopen); a file that cannot be opened ends the run (_CaptureEnds)."""
         src, tel = self.source, self.telemetry
         try:
             src.open()
@@ -513,7 +500,6 @@ class Pipeline:
             if not src.live:
                 self._source_error(str(exc) or f"cannot open {src.name}")
             self._reconnect(policy, problem_line(src.name, exc), "open", f"{src.name} unavailable ({exc})")
-            return False
         if not clock.rewinding:
             pacer.restart()     # a rewind keeps the schedule: t runs on across loops
         if policy.opens and src.live:
@@ -523,11 +509,45 @@ class Pipeline:
             tel.count("skipped_lines", len(src.report.skipped))
         policy.opened()
         self._set_state("running")
-        return True
 
-    def _reconnect(self, policy: ReconnectPolicy, problem: str, key: str, what: str) -> None:
+    def _read_source(self, policy: ReconnectPolicy) -> Any:
+        """The source's next item; None at the end of a file (a read error there counts as its
+        end). A live source that raises or ends is reconnected (raises _Reopen)."""
+        src = self.source
+        try:
+            item = src.read()
+        except Exception as exc:
+            if src.live:
+                self._reconnect(policy, f"{src.name}: read failed ({exc})", "read", f"{src.name} failed ({exc})")
+            self.telemetry.count("source_errors")
+            log.warning("%s: read error (%s); treating it as the end of the file", src.name, exc)
+            return None
+        if item is None and src.live:
+            self._reconnect(policy, f"{src.name}: opened but delivered no frame", "end",
+                            f"{src.name} stopped delivering frames")
+        return item
+
+    def _checked(self, item: Any, policy: ReconnectPolicy) -> tuple[float, Any] | None:
+        """``(t, payload)`` of a good item; None for a bad one (skipped and counted). A live
+        source that sends ``max_bad_in_row`` bad ones in a row is reconnected (raises _Reopen)."""
+        src = self.source
+        raw_t, payload = _unpack(item)
+        ok = valid_image(payload) if src.kind == "images" else valid_landmarks(payload)
+        if ok and np.isfinite(raw_t):
+            policy.frame_ok()
+            return raw_t, payload
+        self.telemetry.count("bad_frames")
+        self._rate.warn("bad", "%s: bad frame skipped", src.name)
+        if policy.bad_frame(f"{src.name}: delivered only bad frames") and src.live:
+            log.warning("%s: %d bad frames in a row; reconnecting", src.name, policy.bad_run)
+            self._close_source()
+            self._set_state("reconnecting")
+            raise _Reopen
+        return None
+
+    def _reconnect(self, policy: ReconnectPolicy, problem: str, key: str, what: str) -> NoReturn:
         """A live source failed (``problem``, one line; ``what`` for the log): close it, report it
-        down and wait the policy's back-off. Raises _CaptureEnds when stopped meanwhile."""
+        down, wait the policy's back-off, then raise _Reopen (_CaptureEnds when stopped meanwhile)."""
         self._close_source()
         self._set_state("reconnecting")
         self.telemetry.count("source_errors")
@@ -535,6 +555,7 @@ class Pipeline:
         self._rate.warn(key, "%s; retrying in %.1f s", what, delay)
         if self.stop_event.wait(delay):
             raise _CaptureEnds
+        raise _Reopen
 
     def _pace(self, pacer: Pacer, t: float) -> float:
         """Hold the frame of time ``t`` until it is due; the instant it left. Raises _CaptureEnds
@@ -549,7 +570,7 @@ class Pipeline:
                             self.source.name, release.gap_s)
         return release.at
 
-    def _source_error(self, error: str) -> None:
+    def _source_error(self, error: str) -> NoReturn:
         """End the run with the source's own error (the user's input, exit 2)."""
         self.error = error
         self.source_failed = True

@@ -5,9 +5,15 @@ back-off doubles from 0.1 s to at most 1 s; an explicit camera that never delive
 """
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
+from posebridge.core.skeleton import default_skeleton
+from posebridge.core.solver import Solver
+from posebridge.pipeline import Pipeline, PipelineConfig
+from posebridge.telemetry import Telemetry
 from posebridge.capture import Pacer, ReconnectPolicy, SourceClock, UntrackedFill, problem_line
 from posebridge.sources import SAMPLE_RECORDING, ImageSource, LandmarkReplay, ReadsFile
 
@@ -291,3 +297,37 @@ def test_only_a_parsed_file_reports_skipped_lines():
     t, frame = replay.read()
     assert replay.kind == "landmarks" and not replay.live and replay.paced and replay.fps > 0
     assert np.isfinite(t) and t == frame.t
+
+
+class MissingCamera:
+    """A live source that is never there."""
+
+    name, kind, live, paced, fps = "camera:fake", "landmarks", True, False, 30.0
+
+    def __init__(self):
+        self.opens = 0
+
+    def open(self):
+        self.opens += 1
+        raise OSError("no such camera")
+
+    def read(self):
+        raise AssertionError("never opened")
+
+    def close(self):
+        pass
+
+
+def test_the_pipeline_gives_up_a_camera_through_the_policy():
+    """Wired into a real pipeline (threads, real waits): give_up_s 1 with the 0.1 … 1 s back-off
+    tries at 0, 0.1, 0.3, 0.7 s and gives up at 1.5 s — 4 tries (3 if a loaded machine delays
+    the fourth past 1 s), the source's error, and "reconnecting" on /status meanwhile."""
+    cam = MissingCamera()
+    tel = Telemetry()
+    pipe = Pipeline(cam, Solver(default_skeleton()), [], [], None, tel,
+                    PipelineConfig(give_up_s=1.0, log_interval=0))
+    res = pipe.run(10.0)
+    assert res.reason == "error" and res.source_failed
+    assert re.fullmatch(r"camera:fake: no such camera \(gave up after [34] tries in 1 s\)", res.error), res.error
+    assert cam.opens in (3, 4) and tel.counters["source_errors"] == cam.opens
+    assert tel.info["source_state"] == "reconnecting"
