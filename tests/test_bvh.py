@@ -12,7 +12,7 @@ from posebridge.core.synth_poses import synthetic_poses
 from posebridge.core import quat
 from posebridge.core.skeleton import default_skeleton, forward_kinematics
 from posebridge.protocols import FormatError
-from posebridge.protocols.bvh import CM_PER_M, read_bvh, write_bvh, zxy_euler
+from posebridge.protocols.bvh import CM_PER_M, parse_bvh, read_bvh, write_bvh, zxy_euler
 from posebridge.protocols.vrm import load_avatar
 
 bvhio = pytest.importorskip("bvhio")
@@ -231,3 +231,17 @@ def test_bad_files_are_one_line_errors(tmp_path, text, where):
     with pytest.raises(FormatError) as e:
         read_bvh(p)
     assert where in str(e.value) and "\n" not in str(e.value)
+
+
+def test_parse_bvh_is_the_format_and_read_bvh_the_file(tmp_path):
+    """The parser takes text (no file), naming it as told in errors; the reader is it over the file."""
+    skel = default_skeleton()
+    p = tmp_path / "a.bvh"
+    write_bvh(p, synthetic_poses(skel, np.arange(12) / 30.0, seed=4), skel)
+    text = p.read_text()
+    from_text, from_file = parse_bvh(text), read_bvh(p)
+    assert from_text.names == from_file.names and from_text.frame_time == from_file.frame_time
+    np.testing.assert_array_equal(from_text.rotations, from_file.rotations)
+    np.testing.assert_array_equal(from_text.translations, from_file.translations)
+    with pytest.raises(FormatError, match=r"^take 3: not a BVH file \(no MOTION section\)$"):
+        parse_bvh(text.split("MOTION")[0], "take 3")
