@@ -53,15 +53,14 @@ class Setting:
 
     ``help``: the flag's help text; ``{default}`` in it is the field's default (a list's items
     joined by ", "; format specs work: ``{default:g}``), so a default is written once, in the field.
-    ``flag``: the flag when it is not the field's name with dashes (``--no-NAME`` for a setting that
-    is on by default, a ``store_false`` flag). ``metavar``, ``choices``: argparse's.
+    The flag is the field's name with dashes (``--no-NAME`` for a setting that is on by default,
+    a ``store_false`` flag); its value's type is the field's. ``metavar``, ``choices``: argparse's.
     ``toml``: the value types a config file may give, when not those of the field's type.
     ``key``: whether a config file may set it. ``path``: a path (or list of paths), taken relative
     to the config file's folder (a ``camera:N`` is not a path).
     """
 
     help: str
-    flag: str | None = None
     metavar: str | None = None
     choices: tuple[str, ...] | None = None
     toml: tuple[type, ...] | None = None
@@ -178,8 +177,6 @@ class _Entry:
 
     @property
     def flag(self) -> str:
-        if self.spelling.flag:
-            return self.spelling.flag
         dashed = self.name.replace("_", "-")
         return f"--no-{dashed}" if self.kind is bool and self.default else f"--{dashed}"
 

@@ -9,8 +9,7 @@ import threading
 import numpy as np
 
 from posebridge.core.skeleton import Skeleton
-from posebridge.core.camera import DEFAULT_FOV_DEG
-from posebridge.core.solver import ROOT_MODES, Solver, SolverConfig
+from posebridge.core.solver import Solver, SolverConfig
 
 #: Building a Solver from numba's cache takes under this (seconds; 0.7–0.9 s measured on the shared
 #: 2-core machine since the solver carries the fingers, more under load); past it, say why. A
@@ -40,31 +39,12 @@ def hands_config(hands: bool) -> dict:
 
 # -- the avatar in the world (issue 17): the camera model and root motion, for run and convert alike
 
-def add_world_arguments(parser, none_defaults: bool = False) -> None:
-    """``--camera-fov``, ``--camera-pitch``, ``--root``, ``--no-root-motion``. ``none_defaults``:
-    every default None (``run``: so that ``--config`` values apply unless a flag is given)."""
-    d = (lambda v: None) if none_defaults else (lambda v: v)    # noqa: E731
-    a = parser.add_argument
-    a("--camera-fov", type=float, metavar="DEG", default=d(DEFAULT_FOV_DEG),
-      help=f"the camera's horizontal field of view, degrees (default {DEFAULT_FOV_DEG:g}, a typical webcam): "
-           "the camera model that places the hips on the floor")
-    a("--camera-pitch", type=float, metavar="DEG", default=None,
-      help="the camera's tilt, degrees down (default: estimated from the person's soles, else their vertical)")
-    a("--root", choices=ROOT_MODES, default=d("relative"),
-      help="relative: the first tracked frame at the avatar's origin (default); absolute: the place relative "
-           "to the camera")
-    a("--no-root-motion", action="store_true", default=d(False),
-      help="hips stay at the avatar's rest x, z and the camera's tilt is not taken out (the solve before "
-           "root motion)")
-
-
 def world_config(ns) -> dict:
-    """The SolverConfig fields of :func:`add_world_arguments`' values (an argparse namespace or
-    ``RunSettings``); SolverConfig checks them."""
-    fov = getattr(ns, "camera_fov", None)
-    root = getattr(ns, "root", None)
-    return {"camera_fov_deg": DEFAULT_FOV_DEG if fov is None else fov, "camera_pitch_deg": getattr(ns, "camera_pitch", None),
-            "root": "relative" if root is None else root, "root_motion": not getattr(ns, "no_root_motion", False)}
+    """The SolverConfig fields of the world settings (``bridge.config.WORLD_SETTINGS``: a
+    ``RunSettings``, or convert's parsed flags, which have the same names and defaults);
+    SolverConfig checks them."""
+    return {"camera_fov_deg": ns.camera_fov, "camera_pitch_deg": ns.camera_pitch, "root": ns.root,
+            "root_motion": not ns.no_root_motion}
 
 
 def camera_report(solver: Solver) -> dict:
