@@ -298,6 +298,24 @@ def test_the_product_never_imports_the_benchmarks():
         + "\n".join(bad)
 
 
+#: The tests of the benchmarks themselves (their options, their entry points).
+BENCH_TESTS = {"tests/test_bench.py", "tests/test_inference.py"}
+
+
+def test_product_tests_need_nothing_from_the_benchmarks():
+    # A helper a product test shares with a bench (synthetic poses, counting receivers) lives in
+    # the product or beside the tests: the benches can change without touching the product's tests.
+    bad = []
+    for path in sorted((ROOT / "tests").glob("*.py")):
+        rel = path.relative_to(ROOT).as_posix()
+        mod = Module(rel, path, ast.parse(path.read_text(encoding="utf-8"), rel), False)
+        for node, *_ in _walk(mod.tree):
+            if isinstance(node, (ast.Import, ast.ImportFrom)) and rel not in BENCH_TESTS:
+                bad += [f"{rel}:{node.lineno} imports {t}" for t in _targets(mod, node)
+                        if _layer(t) == "posebridge.bench"]
+    assert not bad, "\n".join(bad)
+
+
 def test_the_benchmarks_measure_the_products_parts_not_the_run_command():
     # What a bench shares with `run` (the estimator's warm-up, say) lives in a product module both use.
     bad = [_where(i) for m in MODULES.values() if _layer(m.name) == "posebridge.bench" for i in m.imports
