@@ -1111,11 +1111,15 @@ def _measure(rf, ri, st, t, rows, hands, face, img, has_img, tracked, seen, z):
         root_ok = camera.fit_root(rows, img, seen, ri[I_FIT:I_FIT + N_FIT], rf[F_FOCAL], rf[F_FOCAL + 1], root)
         soles = np.empty((4, 3))
         sole_ok = np.empty(4, dtype=np.bool_)
+        support = np.zeros(3)       # the mid-hip (the rows' origin) above the seen soles' midpoint
+        n_soles = 0
         for j in range(4):
             i = ri[I_FOOT_VIS + j]
             sole_ok[j] = seen[i]
+            n_soles += 1 if seen[i] else 0
             for c in range(3):
                 soles[j, c] = rows[i, c] + root[c]
+                support[c] -= rows[i, c] if seen[i] else 0.0
         # The legs (either side: the mirror does not matter here): their length, and whether both
         # are straight (standing: the hips above the ankles show the vertical).
         body = np.zeros(3)
@@ -1138,7 +1142,7 @@ def _measure(rf, ri, st, t, rows, hands, face, img, has_img, tracked, seen, z):
             st[S_LEG_SUM] += chain_sum / n_legs
             st[S_LEG_N] += 1.0
         if ri[I_TILT_HELD] == 0:
-            tilt.update(st, S_TILT, t, soles, sole_ok, root_ok, body, straight == 2)
+            tilt.update(st, S_TILT, t, soles, sole_ok, root_ok, body, straight == 2, support / max(n_soles, 1))
     u = _v3(st, S_TILT + tilt.T_UP)
     for i in range(L.COUNT):
         x, y, w = tilt.level(u, rows[i, 0], rows[i, 1], rows[i, 2])

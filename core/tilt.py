@@ -9,8 +9,12 @@ Two witnesses, the first that has seen enough wins:
 - the floor: heel and toe points that stand still (under ``STILL_SPEED`` over ``STILL_SPAN`` s) and
   low (within ``LOW_BAND`` of the floor seen so far) lie on it; their scatter, gathered over many
   frames with a slow forgetting (``MEMORY_S``), is flat, and its flattest direction is up. Needs the
-  absolute points (the root from ``core.camera.fit_root`` plus the world landmarks).
-- the body's vertical: hips above the ankles while both legs are straight (standing), averaged.
+  absolute points (the root from ``core.camera.fit_root`` plus the world landmarks). The toe points
+  are also kept apart: where the heels stand well above the toes' own plane (``SOLE_STEP``: on the
+  balls of the feet) the floor is the toes' alone.
+- the body's vertical: hips above the ankles while both legs are straight (standing), averaged;
+  failing that (a boxer's guard, a crouch), the hips above the soles' midpoint while both feet are
+  at rest (``BENT_SIGMA_DEG``: less sure).
 
 The up vector applied (``T_UP``) starts at the first estimate and then turns toward the newest one
 at a bounded rate: fast for the first seconds of each witness (``FAST_DEG_S`` for ``FAST_S``),
@@ -31,6 +35,7 @@ jit_cache.install()     # before any @njit(cache=True)
 STILL_SPEED = 0.3       # m/s: a sole point slower than this over STILL_SPAN is standing
 STILL_SPAN = 0.15       # s
 LOW_BAND = 0.05         # m above the floor estimate (or the lowest sole point before there is one)
+SOLE_STEP = 0.035       # m: heels this far above the toes' plane are raised (on the balls of the feet)
 MEMORY_S = 30.0         # s: time constant of the evidence's forgetting
 MIN_FLOOR_POINTS = 40.0     # weighted points before the floor counts…
 MIN_FLOOR_SPREAD = 0.04     # …spread this far (m, std) in both directions of the floor…
@@ -43,6 +48,9 @@ FAST_DEG_S, FAST_S, SLOW_DEG_S = 30.0, 3.0, 3.0
 PRIOR_PITCH_DEG, PRIOR_ROLL_DEG = 30.0, 4.0
 #: The body's vertical as a witness of up: the hips over the ankles lean by a posture's few degrees.
 BODY_SIGMA_DEG = 8.0
+#: The same on bent legs, balanced on both feet at rest (a boxer's guard, a crouch): the hips over
+#: the soles' midpoint, as a body's weight must stand, but less surely (mocap: 3–10° off).
+BENT_SIGMA_DEG = 15.0
 #: Sole points of one foot standing this many frames count as one independent floor sample.
 FLOOR_SAMPLE_FRAMES = 15.0
 #: How high each heel or toe landmark sits above the sole is unknown by about this much (metres:
@@ -67,8 +75,10 @@ T_T_EST = 5             # time of the first estimate (the fast window starts the
 T_T_LAST = 6            # time of the last update
 T_W = 7                 # floor evidence: weight, Σw·p (3), Σw·p pᵀ (6: xx xy xz yy yz zz)
 T_BODY = 17             # body evidence: weight, Σw·up (3)
-T_RING_K = 21           # ring frames pushed
-T_RING = 22
+T_TOE = 21              # the toe points' share of the floor evidence, laid out as T_W's (10)
+T_BENT = 31             # balanced-on-bent-legs evidence: weight, Σw·up (3)
+T_RING_K = 35           # ring frames pushed
+T_RING = 36
 T_SIZE = T_RING + RING * _RING_ROW
 
 
@@ -123,11 +133,17 @@ def _floor_normal(st, o, ux, uy, uz):
     """The flattest direction of the floor evidence (sign toward ``u``) and the covariance of its
     pitch and roll errors (radians²: ``pp, pr, rr``), or zeros when it is too little, too narrow or
     not flat."""
-    w = st[o + T_W]
+    return _plane(st, o + T_W, ux, uy, uz)
+
+
+@njit(cache=True)
+def _plane(st, b, ux, uy, uz):
+    """:func:`_floor_normal` of the point sums at ``st[b:b + 10]`` (weight, Σp, Σp pᵀ)."""
+    w = st[b]
     if w < MIN_FLOOR_POINTS:
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    m = st[o + T_W + 1:o + T_W + 4] / w
-    s = st[o + T_W + 4:o + T_W + 10] / w
+    m = st[b + 1:b + 4] / w
+    s = st[b + 4:b + 10] / w
     c = np.empty((3, 3))
     c[0, 0] = s[0] - m[0] * m[0]
     c[0, 1] = c[1, 0] = s[1] - m[0] * m[1]
@@ -183,25 +199,65 @@ def _posterior(ex, ey, ez, cpp, cpr, crr):
 
 
 @njit(cache=True)
-def update(st, o, t, soles, sole_ok, have_soles, body, standing):
+def _add_point(st, b, px, py, pz):
+    """One point into the sums at ``st[b:b + 10]``."""
+    st[b] += 1.0
+    st[b + 1] += px
+    st[b + 2] += py
+    st[b + 3] += pz
+    st[b + 4] += px * px
+    st[b + 5] += px * py
+    st[b + 6] += px * pz
+    st[b + 7] += py * py
+    st[b + 8] += py * pz
+    st[b + 9] += pz * pz
+
+
+@njit(cache=True)
+def _floor(st, o, ux, uy, uz):
+    """The floor (:func:`_floor_normal`'s answer) from every still, low sole point, or from the
+    toe points alone where the heels' stand higher than SOLE_STEP above the toes' plane (a person
+    on the balls of the feet: the heels are not on the floor, and a plane through both, tipped along
+    the feet, would fit them as well as the floor)."""
+    nx, ny, nz, cpp, cpr, crr = _floor_normal(st, o, ux, uy, uz)
+    tx, ty, tz, tpp, tpr, trr = _plane(st, o + T_TOE, ux, uy, uz)
+    w_toe = st[o + T_TOE]
+    w_heel = st[o + T_W] - w_toe
+    if (tx == 0.0 and ty == 0.0 and tz == 0.0) or w_heel < MIN_FLOOR_POINTS / 4.0:
+        return nx, ny, nz, cpp, cpr, crr
+    # The heels' mean height above the toes' mean, along the toes' plane's up.
+    rise = 0.0
+    for c in range(3):
+        heel_mean = (st[o + T_W + 1 + c] - st[o + T_TOE + 1 + c]) / w_heel
+        n_c = tx if c == 0 else (ty if c == 1 else tz)
+        rise += n_c * (heel_mean - st[o + T_TOE + 1 + c] / w_toe)
+    if rise > SOLE_STEP:
+        return tx, ty, tz, tpp, tpr, trr
+    return nx, ny, nz, cpp, cpr, crr
+
+
+@njit(cache=True)
+def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
     """One frame of evidence, then the applied up vector moved toward the newest estimate.
 
     ``soles (4, 3)``: the absolute camera-frame heel and toe points (left heel, left toe, right heel,
     right toe), ``sole_ok (4,)`` which of them were seen, ``have_soles`` whether they are absolute
     (the root was fitted); ``body (3,)``: the hips-above-ankles direction, ``standing`` whether it
-    counts this frame. A given up vector (``SRC_GIVEN``) is never changed."""
+    counts this frame; ``support (3,)``: the mid-hip above the seen soles' midpoint, which counts
+    (weaker) when both feet are at rest on bent legs. A given up vector (``SRC_GIVEN``) is never
+    changed."""
     if st[o + T_SOURCE] == SRC_GIVEN:
         return
     dt = t - st[o + T_T_LAST] if st[o + T_HAVE] > 0.0 else 0.0
     st[o + T_T_LAST] = t
     keep = math.exp(-max(dt, 0.0) / MEMORY_S)
-    for j in range(T_W, T_W + 14):          # floor and body evidence
+    for j in range(T_W, T_BENT + 4):        # floor, body, toe and bent-body evidence
         st[o + j] *= keep
     ux, uy, uz = st[o + T_UP], st[o + T_UP + 1], st[o + T_UP + 2]
     # The floor as the evidence so far has it (one 3 × 3 eigen-solve a frame: it serves both the
     # low-point test and this frame's estimate, which thus lags the evidence by a frame).
     ref = (ux, uy, uz) if st[o + T_HAVE] > 0.0 else (0.0, -1.0, 0.0)
-    fx, fy, fz, f_pp, f_pr, f_rr = _floor_normal(st, o, ref[0], ref[1], ref[2])
+    fx, fy, fz, f_pp, f_pr, f_rr = _floor(st, o, ref[0], ref[1], ref[2])
     have_floor = fx != 0.0 or fy != 0.0 or fz != 0.0
     # --- the floor: still, low sole points.
     k = int(st[o + T_RING_K])
@@ -212,6 +268,7 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
         for c in range(3):
             st[row + 1 + 4 * j + c] = soles[j, c]
     st[o + T_RING_K] = k + 1
+    balanced = False
     if have_soles:
         # The floor's height along up: from the evidence if any, else the lowest sole point now.
         if have_floor:
@@ -233,34 +290,33 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
                 break
         if best >= 0 and floor_h < math.inf:
             span = t - st[best]
+            still = np.zeros(4, dtype=np.bool_)
+            height = np.zeros(4)
             for j in range(4):
-                if not sole_ok[j] or st[best + 1 + 4 * j + 3] == 0.0:
+                if not sole_ok[j]:
+                    continue
+                height[j] = hx * soles[j, 0] + hy * soles[j, 1] + hz * soles[j, 2] - floor_h
+                if st[best + 1 + 4 * j + 3] == 0.0:
                     continue
                 dx = soles[j, 0] - st[best + 1 + 4 * j]
                 dy = soles[j, 1] - st[best + 1 + 4 * j + 1]
                 dz = soles[j, 2] - st[best + 1 + 4 * j + 2]
-                if math.sqrt(dx * dx + dy * dy + dz * dz) > STILL_SPEED * span:
+                still[j] = math.sqrt(dx * dx + dy * dy + dz * dz) <= STILL_SPEED * span
+            for j in range(4):
+                if not still[j] or height[j] > LOW_BAND:
                     continue
-                h = hx * soles[j, 0] + hy * soles[j, 1] + hz * soles[j, 2] - floor_h
-                if h > LOW_BAND:
-                    continue
-                px, py, pz = soles[j, 0], soles[j, 1], soles[j, 2]
-                st[o + T_W] += 1.0
-                st[o + T_W + 1] += px
-                st[o + T_W + 2] += py
-                st[o + T_W + 3] += pz
-                st[o + T_W + 4] += px * px
-                st[o + T_W + 5] += px * py
-                st[o + T_W + 6] += px * pz
-                st[o + T_W + 7] += py * py
-                st[o + T_W + 8] += py * pz
-                st[o + T_W + 9] += pz * pz
-    # --- the body's vertical.
-    if standing:
-        st[o + T_BODY] += 1.0
-        st[o + T_BODY + 1] += body[0]
-        st[o + T_BODY + 2] += body[1]
-        st[o + T_BODY + 3] += body[2]
+                _add_point(st, o + T_W, soles[j, 0], soles[j, 1], soles[j, 2])
+                if j % 2 == 1:      # (left toe, right toe)
+                    _add_point(st, o + T_TOE, soles[j, 0], soles[j, 1], soles[j, 2])
+            balanced = (still[0] or still[1]) and (still[2] or still[3])
+    # --- the body's vertical: standing straight, or else balanced on both feet at rest.
+    b = T_BODY if standing else (T_BENT if balanced else -1)
+    v = body if standing else support
+    if b >= 0:
+        st[o + b] += 1.0
+        st[o + b + 1] += v[0]
+        st[o + b + 2] += v[1]
+        st[o + b + 3] += v[2]
     # --- the estimate: the floor if it has enough, else the body, else none.
     ex, ey, ez = fx, fy, fz
     src = SRC_FLOOR
@@ -270,6 +326,10 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing):
             ex, ey, ez = _unit(st[o + T_BODY + 1], st[o + T_BODY + 2], st[o + T_BODY + 3])
             src = SRC_BODY
             ex, ey, ez = _shrink(ex, ey, ez, math.radians(BODY_SIGMA_DEG))
+        elif st[o + T_BENT] >= MIN_BODY_FRAMES:
+            ex, ey, ez = _unit(st[o + T_BENT + 1], st[o + T_BENT + 2], st[o + T_BENT + 3])
+            src = SRC_BODY
+            ex, ey, ez = _shrink(ex, ey, ez, math.radians(BENT_SIGMA_DEG))
     else:
         ex, ey, ez = _posterior(ex, ey, ez, f_pp, f_pr, f_rr)
     if src == SRC_NONE:

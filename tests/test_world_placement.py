@@ -332,3 +332,55 @@ def test_a_frames_image_size_is_solver_state_not_configuration():
     assert s.camera_aspect == pytest.approx(16.0 / 9.0)
     with pytest.raises(ValueError):
         s.set_image_size(0, 480)
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("pitch", [0.0, 20.0, 35.0])
+def test_boxing_on_the_balls_of_the_feet(skel, pitch, mode):
+    """The synthetic boxing clip (tests/world_boxing.py: a guard on bent knees and the balls of the
+    feet, bouncing, punching, two steps and back): the issue's lean bar for boxing (≤ 7°), the root
+    bars, none below the floor, the tilt from the floor. Without the bent-legs body witness
+    (tilt.BENT_SIGMA_DEG) the pitched camera was never estimated (source none: a 20–35° lean);
+    without the toes' own plane (tilt._floor) the raised heels tipped the floor by 4°."""
+    cfg, live = MODES[mode]
+    s, _, tilts = _run(skel, "boxing", pitch, cfg, live)
+    assert s["up.med"] <= 7.0 and s["tilt.end"] <= 1.0, s
+    assert s["root.med"] <= 0.03 and s["drift"] <= 0.05 and s["sink.max"] <= 0.02, s
+    assert tilts[-1]["source"] == "floor"
+    if not live:
+        assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10, s
+    today, _, _ = _run(skel, "boxing", pitch, SolverConfig(root_motion=False, smoothing=cfg.smoothing), False)
+    assert today["up.med"] >= pitch - 3.0 and today["slide.med"] > 0.05, today
+
+
+def test_raised_heels_are_left_off_the_floor():
+    """tilt._floor: still toe points on a level floor seen by a level camera (camera frame: y down,
+    the floor 1 m below; two feet a stride apart, stepping about) and heel points 26 cm behind
+    them. Heels on the floor (flat feet): every point's plane, level. Heels 4.5 cm up (the balls of
+    the feet), which a plane tipped ~10° along the feet fits about as well: the toes' own plane,
+    level. Heels 1 cm up (a marker's height, not a raised heel): every point's plane again, tipped
+    by that centimetre."""
+    rng = np.random.default_rng(1)
+    n = 400
+    toes = np.stack([rng.choice([-0.1, 0.1], n) + rng.normal(0, 0.05, n), np.full(n, 1.0),
+                     3.0 + rng.uniform(-0.4, 0.4, n)], axis=1)
+
+    def floors(rise):
+        """(chosen, every point's, the toes') normals."""
+        heels = toes + np.array([0.0, -rise, 0.26])
+        st = np.zeros(tilt.T_SIZE)
+        for j, p in enumerate(np.concatenate((toes, heels)) + rng.normal(0, 0.005, (2 * n, 3))):
+            tilt._add_point(st, tilt.T_W, *p)
+            if j < n:
+                tilt._add_point(st, tilt.T_TOE, *p)
+        return [np.array(f(st, o, 0.0, -1.0, 0.0)[:3]) for f, o in
+                ((tilt._floor, 0), (tilt._floor_normal, 0), (tilt._plane, tilt.T_TOE))]
+
+    def deg(u):
+        return np.degrees(np.arccos(-u[1]))
+
+    for rise in (0.0, 0.01):
+        chosen, every, _ = floors(rise)
+        assert np.array_equal(chosen, every) and deg(chosen) < 1.0, (rise, deg(chosen))
+    chosen, every, toes_only = floors(0.045)
+    assert np.array_equal(chosen, toes_only) and deg(chosen) < 0.5 and deg(every) > 2.0, (deg(chosen), deg(every))

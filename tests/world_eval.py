@@ -52,10 +52,19 @@ class Scene:
     contact: np.ndarray
 
 
+#: The clips :func:`scene` knows: the mocap of ``solver_eval.RIGS`` (CMU 01_01 walks, mocapbank
+#: crouches) and the synthetic boxing clip (tests/world_boxing.py).
+CLIPS = ("cmu_01_01", "mocapbank", "boxing")
+
+
 @lru_cache(maxsize=None)
 def scene(clip: str = "cmu_01_01") -> Scene:
-    """A mocap clip of ``solver_eval.RIGS`` placed in its world, its floor at y = 0 (the 2nd
-    percentile of the soles' heights)."""
+    """A clip of :data:`CLIPS` placed in its world, its floor at y = 0 (the 2nd percentile of the
+    soles' heights)."""
+    if clip == "boxing":
+        from world_boxing import boxing_points
+        t, pts, hips = boxing_points()
+        return _grounded(clip, t, pts, hips)
     from posebridge.protocols.bvh import read_bvh
 
     m = mocap_landmarks(clip)
@@ -67,16 +76,19 @@ def scene(clip: str = "cmu_01_01") -> Scene:
     knee, ankle = rig.knee.format(s="Left"), rig.ankle.format(s="Left")
     scale = LEG_LENGTH / (np.linalg.norm(bvh.offsets[j[knee]]) + np.linalg.norm(bvh.offsets[j[ankle]]))
     hips = 0.5 * (pos[:, j[rig.hip.format(s="Left")]] + pos[:, j[rig.hip.format(s="Right")]]) * scale
-    pts = m.points + hips[:, None, :]
+    return _grounded(clip, m.t, m.points + hips[:, None, :], hips)
+
+
+def _grounded(clip: str, t: np.ndarray, pts: np.ndarray, hips: np.ndarray) -> Scene:
+    """The scene with its floor moved to y = 0 and the true contacts of :data:`SOLES`."""
+    pts = pts.copy()
     floor = np.percentile(pts[:, SOLES, 1], 2)
     pts[..., 1] -= floor
     hips = hips - np.array([0.0, floor, 0.0])
     sole = pts[:, SOLES]
-    speed = np.zeros(sole.shape[:2])
-    dt = np.gradient(m.t)
-    speed[:] = np.linalg.norm(np.gradient(sole, axis=0), axis=-1) / dt[:, None]
+    speed = np.linalg.norm(np.gradient(sole, axis=0), axis=-1) / np.gradient(t)[:, None]
     contact = (sole[..., 1] < CONTACT_HEIGHT) & (speed < CONTACT_SPEED)
-    return Scene(clip, m.t, pts, hips, contact)
+    return Scene(clip, t, pts, hips, contact)
 
 
 @dataclass(frozen=True)
