@@ -43,9 +43,10 @@ class Source(Protocol):
     loop), a failure to open ends the run.
     ``paced``: True when the pipeline must release items at ``t / speed`` of real time (files);
     False when the device paces itself (cameras).
-    ``fps``: the source's frame rate (frames per second) when it states one, else None; its
-    interval spaces a loop's first frame after the last one until the file's own spacing is seen,
-    and it is the rate of untracked frames while a live source is away.
+    ``fps``: the source's frame rate (frames per second) when it states one, else None; read
+    once, when the pipeline is built: its interval spaces a loop's first frame after the last one
+    until the file's own spacing is seen, and it is the rate of untracked frames while a live
+    source is away (unless ``out_fps`` is set).
     """
 
     name: str
