@@ -283,9 +283,10 @@ S_HIPS_XZ = _s.add(2)                   # the hips' place on the floor, last fra
 #: Per foot: planted (1.0), the lock's blend weight, where it was planted (3: the sole point that
 #: touched, FOOT_J: 0 heel, 1 toe), its last unlocked
 #: place over the last FOOT_RING frames (time, x, y, z each, oldest overwritten), how many were
-#: pushed; then the time of the last frame the feet saw.
+#: pushed, where the person's own foot was planted (FOOT_PERSON: x, z, the avatar's world and
+#: scale); then the time of the last frame the feet saw.
 FOOT_RING = 12
-FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PAST = 0, 1, 2, 5, 6, 7
+FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PERSON, FOOT_PAST = 0, 1, 2, 5, 6, 7, 9
 FOOT_LEN = FOOT_PAST + 4 * FOOT_RING
 S_FOOT = _s.add(2 * FOOT_LEN)
 S_T_FOOT = _s.add(1)
@@ -360,10 +361,14 @@ MOTION_BODY, MOTION_HAND, MOTION_FOOT = 6.0, 12.0, 8.0
 NOISE_ROOT = (0.0008, 0.0008, 0.004)
 MOTION_ROOT = 1.0
 #: Foot contact (issue 17): planted when a heel or toe is within CONTACT_IN_M of the floor and the
-#: foot slower than CONTACT_IN_SPEED; released above CONTACT_OUT_SPEED, CONTACT_DRIFT_M from where it
-#: was planted, or CONTACT_OUT_M above the floor; the lock blends in and out over FOOT_BLEND_S.
+#: foot slower than CONTACT_IN_SPEED; released above CONTACT_OUT_SPEED, the person's foot
+#: CONTACT_DRIFT_M from where it was planted, or CONTACT_OUT_M above the floor; the lock blends in
+#: and out over FOOT_BLEND_S.
 CONTACT_IN_M, CONTACT_IN_SPEED = 0.03, 0.3
 CONTACT_OUT_M, CONTACT_OUT_SPEED, CONTACT_DRIFT_M = 0.06, 1.0, 0.2
+#: …and where the avatar's own foot, unlocked, strays this far from the anchor (metres: its legs
+#: cannot hold it there without twisting).
+CONTACT_REACH_M = 0.4
 FOOT_BLEND_S = 0.075
 #: A live foot jitters by a centimetre or two a frame (0.3–0.6 m/s at 30 fps): its speed is judged
 #: over at least this long (and at most FOOT_SPAN_MAX_S), from where it was then to where it is now.
@@ -1247,20 +1252,27 @@ def _solve_z(rf, ri, st, t, z, tracked, seen, out):
                 person = (min(up[2 * k], up[2 * k + 1]) - lowest) * scale if h > -math.inf else math.inf
                 if not (up[2 * k] > -math.inf and up[2 * k + 1] > -math.inf):
                     person = math.inf     # (a foot not seen whole: never planted by it)
-                _foot_lock(rf, ri, st, k, t, hips, dt, person, out)
+                # The person's own foot on the floor (its heel and toe's midpoint; the avatar's
+                # world and scale): how far it drifts is the person's, whatever the avatar's legs.
+                a, b = ri[I_FOOT_VIS + 2 * k], ri[I_FOOT_VIS + 2 * k + 1]
+                px = st[S_HIPS_XZ] + rf[F_SIGN] * scale * 0.5 * (X[a, 0] + X[b, 0])
+                pz = st[S_HIPS_XZ + 1] + rf[F_SIGN + 2] * scale * 0.5 * (X[a, 2] + X[b, 2])
+                _foot_lock(rf, ri, st, k, t, hips, dt, person, px, pz, out)
             y = max(y, rf[F_GROUND_OFFSET] - _lowest_sole(rf, ri, out))
     return True, t, tracked, y
 
 
 @njit(cache=True)
-def _foot_lock(rf, ri, st, k, t, hips, dt, person, out):
+def _foot_lock(rf, ri, st, k, t, hips, dt, person, px, pz, out):
     """Leg ``k`` (0 left, 1 right): contact in or out (``CONTACT_*``), and while planted the foot
     held where it landed: the knee's hinge angle set for the hip → ankle distance (law of cosines),
     then the thigh swung (smallest rotation) to point the ankle at its anchor, so the knee stays in
     its hinge plane; the foot keeps its world orientation. ``hips``: the hips bone's position,
     ``person``: the foot's height above the floor as the landmarks show it (metres, the avatar's
-    scale; the contact's height is the lower of that and the avatar's own), ``out (B, 4)`` the
-    local rotations, changed in place."""
+    scale; the contact's height is the lower of that and the avatar's own), ``px, pz``: the
+    person's foot on the floor (the drift that releases the lock is the person's: an avatar of
+    other proportions, a wider pelvis, swings its unlocked foot further on a turn), ``out (B, 4)``
+    the local rotations, changed in place."""
     b = I_LIMB_BONES + 3 * (k + 2)
     iu, il, iff = ri[b], ri[b + 1], ri[b + 2]
     qh = _q4(out[0], 0)
@@ -1300,11 +1312,14 @@ def _foot_lock(rf, ri, st, k, t, hips, dt, person, out):
     off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * int(st[f + FOOT_J])))
     if st[f + FOOT_LOCKED] > 0.0:
         a = _axpy(-1.0, _v3(st, f + FOOT_ANCHOR), _axpy(1.0, off, ankle))
-        if not fresh or speed > CONTACT_OUT_SPEED or height > CONTACT_OUT_M or math.sqrt(_dot(a, a)) > CONTACT_DRIFT_M:
+        drift = math.hypot(px - st[f + FOOT_PERSON], pz - st[f + FOOT_PERSON + 1])
+        if not fresh or speed > CONTACT_OUT_SPEED or height > CONTACT_OUT_M or drift > CONTACT_DRIFT_M or \
+                math.sqrt(_dot(a, a)) > CONTACT_REACH_M:
             st[f + FOOT_LOCKED] = 0.0
     elif fresh and height < CONTACT_IN_M and speed < CONTACT_IN_SPEED:
         st[f + FOOT_LOCKED] = 1.0
         st[f + FOOT_J] = jlow
+        st[f + FOOT_PERSON], st[f + FOOT_PERSON + 1] = px, pz
         off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * jlow))
         _put3(st, f + FOOT_ANCHOR, _axpy(1.0, off, ankle))
     step = max(dt, 0.0) / FOOT_BLEND_S if fresh else 1.0

@@ -47,12 +47,13 @@ def test_lean_and_root(skel, clip, pitch, mode):
     assert s["root.med"] <= 0.03 and s["drift"] <= 0.05, s
     assert tilts[-1]["source"] == "floor"
     # Feet: none below the floor; planted ones held (on this robot, whose pelvis is 0.5 m wide,
-    # a little less well than on human proportions: see test_feet_stay_planted). Live on mocapbank
-    # on this robot the feet planted from the first frame still slide 12–17 cm p95 (on human
-    # proportions they meet the 10 cm: test_feet_stay_planted_live_when_the_clip_starts_planted).
+    # a little less well than on human proportions: see test_feet_stay_planted). The lock lets go
+    # when the person's foot drifts, not the robot's: its unlocked foot swings further on a turn
+    # (released by that, live mocapbank slid 12–16 cm p95, offline CMU 11–12 cm; now 4.6–4.8 and
+    # 7.2–7.9 cm). Live on the walk the robot's median is still 3.4–3.6 cm (human proportions: 2.4–3.0).
     assert s["sink.max"] <= 0.02, s
-    if not live or clip == "cmu_01_01":
-        assert s["slide.med"] <= (0.03 if not live else 0.045) and s["slide.p95"] <= 0.13, s
+    assert s["slide.med"] <= (0.03 if not live else 0.04), s
+    assert s["slide.p95"] <= (0.10 if not live else 0.115), s
     assert today["slide.med"] > 0.05, today
     if pitch == 0.0:
         # A level camera: within 0.6° of today's (which knows it is level; live 3.25° against
