@@ -105,6 +105,8 @@ from typing import Callable, Iterable, Iterator
 
 import numpy as np
 
+from posebridge.protocols.errors import UserError
+
 WHEEL_SPEC = "mediapipe==0.10.21"
 WHEEL_PLATFORM = "manylinux_2_28_x86_64"
 WHEEL_PYTHON = "3.11"
@@ -217,8 +219,9 @@ _REL_TOL = {"Identity_2": 2e-3}
 _REL_TOL_DEFAULT = 2e-4
 
 
-class ModelsUnavailable(RuntimeError):
-    """The models are not installed and cannot be installed now; ``str()`` is one line for the user."""
+class ModelsUnavailable(UserError, RuntimeError):
+    """The models are not installed and cannot be installed now; ``str()`` is one line for the user
+    (one of the user-error family: the command line prints it and exits 2)."""
 
 
 def cache_dir() -> Path:
