@@ -26,7 +26,7 @@ from posebridge.errors import USER_ERROR_EXIT, UserError, check_output
 from posebridge.pipeline import FnOutput, Pipeline, PipelineConfig
 from posebridge.recorders import kind_of, make_recorders, pose_header
 from posebridge.solving import (FacePoses, FaceSolver, build_solver, calibrate_answer, calibrate_face_answer,
-                                camera_report, face_config, hands_config, world_config)
+                                camera_report, face_config, hands_config, look_at_eyes, world_config)
 from posebridge.telemetry import Telemetry
 from posebridge.core.solver import SolverConfig
 
@@ -157,14 +157,15 @@ def choose_source(s: cfgmod.RunSettings):
     return image, est, s.loop, f"{spec} ({'looping, ' if s.loop else ''}real-time pace, speed {s.speed:g})"
 
 
-def _open_vmc(targets: list[tuple[str, int]], skeleton, profile: str | None, blend_names: str | None = None):
+def _open_vmc(targets: list[tuple[str, int]], skeleton, profile: str | None, blend_names: str | None = None,
+              eyes=None):
     try:
         from posebridge.protocols.vmc import get_profile
         from posebridge.vmc_sender import VmcSender
     except ImportError as exc:
         raise UserError(f"VMC output is not available in this install ({exc}); use --no-vmc") from None
     try:
-        return VmcSender(targets, skeleton, profile=get_profile(profile or "default", blend_names))
+        return VmcSender(targets, skeleton, profile=get_profile(profile or "default", blend_names), eyes=eyes)
     except (OSError, ValueError) as exc:
         raise UserError(f"cannot open the VMC output: {exc}") from None
 
@@ -286,7 +287,7 @@ def run_main(args: argparse.Namespace) -> int:
             receiver = _open_vmc_in(*vmc_in)
             closers.append(receiver.stop)
         if vmc_targets:
-            vmc = _open_vmc(vmc_targets, skeleton, s.vmc_profile, s.vmc_blend_names)
+            vmc = _open_vmc(vmc_targets, skeleton, s.vmc_profile, s.vmc_blend_names, look_at_eyes(avatar))
             outputs.append(FnOutput("vmc", vmc.send))
             closers.append(vmc.close)
         ws = None

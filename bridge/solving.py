@@ -132,9 +132,9 @@ class FacePoses:
     (a landmark file keeps no frame size): the solver's camera model's. A frame without a face (or
     one whose points are unusable) resets the smoothing once and gives None: no expressions.
 
-    Eye bones: the solve gives leftEye/rightEye rotations for a bone lookAt, but the solver's
-    skeleton has no eye bones (core/skeleton.py solves none), so they are not put on the Pose;
-    the gaze travels as ``look_at`` (the viewer turns the eyes by the avatar's own lookAt).
+    Eye bones: for a bone lookAt the solve's leftEye/rightEye rotations go on the Pose as
+    ``eyes`` (beside its bones: the body skeleton solves none), mirrored with the gaze; VMC sends
+    them for the avatar's eye bones (:func:`look_at_eyes`). Recordings keep ``look_at``.
     """
 
     def __init__(self, target=None, mirror: bool = False, aspect: float = 16 / 9):
@@ -176,6 +176,19 @@ def apply_face(pose, sol) -> None:
     if sol is not None:
         pose.expressions = sol.expressions
         pose.look_at = sol.look_at
+        pose.eyes = sol.eye_bones
+
+
+def look_at_eyes(avatar) -> dict[str, np.ndarray]:
+    """The eye bones a frame's gaze turns over VMC, each with its rest offset from the head (VRM1
+    normalized, metres): the avatar's (``Avatar.look_at_eyes``: none for an expression lookAt or an
+    avatar without eye bones); without an avatar (None) the default skeleton's, whose lookAt is a
+    bone one (as :class:`FacePoses` assumes)."""
+    if avatar is not None:
+        return avatar.look_at_eyes
+    from posebridge.core.skeleton import DEFAULT_JOINTS
+    head = np.array(DEFAULT_JOINTS["head"])
+    return {e: np.array(DEFAULT_JOINTS[e]) - head for e in ("leftEye", "rightEye")}
 
 
 class FaceSolver:

@@ -8,7 +8,10 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
+
+import numpy as np
 
 from posebridge.errors import UserError
 from posebridge.udp import udp_socket
@@ -84,6 +87,8 @@ class VmcSender:
         as bone positions.
     profile: a receiver profile name of ``protocols.vmc.PROFILES`` ("default", "extended",
         "vnyan+z") or a VmcProfile.
+    eyes: the avatar's eye bones the gaze turns, with their rest offsets from the head
+        (``bridge.solving.look_at_eyes``); none sent without them.
 
     ``send(pose)`` encodes once and sends to all targets; it never raises for a failing target and
     never blocks. ``/VMC/Ext/T`` is seconds since this sender was created (monotonic clock).
@@ -92,9 +97,9 @@ class VmcSender:
     """
 
     def __init__(self, targets: list[tuple[str, int]], skeleton: Skeleton,
-                 profile: str | VmcProfile = "default"):
+                 profile: str | VmcProfile = "default", eyes: Mapping[str, np.ndarray] | None = None):
         try:
-            self.encoder = VmcEncoder(skeleton, profile)
+            self.encoder = VmcEncoder(skeleton, profile, eyes)
         except ValueError as exc:
             raise VmcTargetError(str(exc)) from None
         self._targets: list[_Target] = []

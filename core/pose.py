@@ -20,6 +20,11 @@ class Pose:
     sync), or None when the frame carries no face (CONTRACT.md's pose file ``expressions``).
     look_at: ``(yaw, pitch)`` degrees the eyes look, positive yaw = to the avatar's left, positive
     pitch = up; None when not tracked (CONTRACT.md's ``look_at``).
+    eyes: ``leftEye``/``rightEye`` → ``(4,)`` local rotation ``[x, y, z, w]`` of the normalized eye
+    bone (the ``look_at`` through the avatar's lookAt range maps), only while the face is tracked
+    and the avatar's lookAt is ``bone`` type; None otherwise. Kept apart from ``bones`` (the body
+    skeleton solves no eye bones): the VMC output sends them for the eye bones the avatar has; the
+    recordings keep ``look_at``, from which a writer turns its own avatar's eyes.
     """
 
     t: float
@@ -29,6 +34,7 @@ class Pose:
     hips_position: np.ndarray
     expressions: dict[str, float] | None = None
     look_at: tuple[float, float] | None = None
+    eyes: dict[str, np.ndarray] | None = None
 
     def rotation(self, name: str) -> np.ndarray:
         return self.rotations[self.bones.index(name)]

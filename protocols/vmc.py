@@ -14,7 +14,11 @@ Per frame, in this order, packed into as few OSC bundles as fit in :data:`MAX_DA
 - ``/VMC/Ext/Blend/Val`` s name, f weight — one per expression of ``Pose.expressions`` (weights
   0–1, clipped), named as the profile's :attr:`VmcProfile.blend_names` says, then exactly one
   ``/VMC/Ext/Blend/Apply`` (none when the frame carries no face: ``expressions`` is None).
-  Eye bones (``leftEye``/``rightEye``) are ordinary bones above.
+- Eye bones: ``/VMC/Ext/Bone/Pos`` ``LeftEye``/``RightEye`` after the body's, as the other bones
+  (the eye's rest offset from the head, the pose's ``eyes`` rotation converted the same way), for
+  the eye bones the encoder is given (``eyes``: an avatar's whose lookAt is ``bone`` type) while
+  the pose carries them (the face tracked). Receivers keep a bone's last value, so the frame after
+  the eyes stop (the face lost) sends them once at rest (identity); then nothing until they return.
 - ``/VMC/Ext/OK`` i 1 [, i calibration state, i calibration mode, i tracking status]
 - ``/VMC/Ext/T`` f seconds since the sender started (never Unix time: as float32, 1.6e9 has a
   128 s resolution and VSeeFace ignores such senders).
@@ -58,6 +62,7 @@ profile to combine it with any of them):
 from __future__ import annotations
 
 import struct
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -68,6 +73,8 @@ from posebridge.core.frames import vrm1_to_unity_position, vrm1_to_unity_rotatio
 from posebridge.core.pose import Pose
 from posebridge.core.skeleton import Skeleton
 
+#: The eye bones a bone lookAt turns (VRM 1.0 names; Unity's LeftEye/RightEye).
+EYES = ("leftEye", "rightEye")
 #: Keep every datagram within one Ethernet MTU (INTEROP.md: ~1500 bytes).
 MAX_DATAGRAM = 1500
 DEFAULT_PORT = 39539
@@ -201,11 +208,17 @@ class VmcEncoder:
 
     skeleton: the avatar's rest skeleton (VRM1 normalized) whose ``rest_local`` are the positions.
     profile: a name in :data:`PROFILES` or a :class:`VmcProfile`.
+    eyes: the eye bones to send (``leftEye``/``rightEye`` → ``(3,)`` rest offset from the head,
+    VRM1 normalized metres: ``bridge.solving.look_at_eyes``); none by default.
     """
 
-    def __init__(self, skeleton: Skeleton, profile: str | VmcProfile = "default"):
+    def __init__(self, skeleton: Skeleton, profile: str | VmcProfile = "default",
+                 eyes: Mapping[str, np.ndarray] | None = None):
         self.skeleton = skeleton
         self.profile = get_profile(profile)
+        self.eyes = {e: np.asarray(v, dtype=np.float64) for e, v in (eyes or {}).items()
+                     if e in EYES and not skeleton.has(e)}
+        self._eyes_sent = False   # the last frame sent eye rotations (rest goes once after them)
         root = struct.pack(">7f", 0.0, 0.0, 0.0, *self.profile.root_rotation)
         self._root_msg = _ROOT_PREFIX + root
         self._layouts: dict[tuple, _Layout] = {}
@@ -217,8 +230,19 @@ class VmcEncoder:
         if lay is None:
             if len(self._layouts) > 64:   # expression names that change every frame: no unbounded cache
                 self._layouts.clear()
-            lay = self._layouts[key] = _Layout(bones, self.skeleton, len(self._root_msg), blends)
+            lay = self._layouts[key] = _Layout(bones, self.skeleton, len(self._root_msg), blends, self.eyes)
         return lay
+
+    def _eye_rotations(self, pose: Pose) -> dict[str, np.ndarray]:
+        """The eye bones this frame sends and their normalized local rotations (see the module
+        docstring): the pose's for the eyes given, else rest once after a frame that sent them."""
+        got = {e: pose.eyes[e] for e in self.eyes if e in pose.eyes} if pose.eyes else {}
+        if not got and self._eyes_sent:
+            got = {e: np.array([0.0, 0.0, 0.0, 1.0]) for e in self.eyes}
+            self._eyes_sent = False
+        else:
+            self._eyes_sent = bool(got)
+        return got
 
     def _blend_prefixes(self, names: tuple[str, ...]) -> tuple[list[int], list[bytes]]:
         """For one frame's expression names: which of them the profile sends (their indices) and
@@ -251,10 +275,12 @@ class VmcEncoder:
             weights = list(pose.expressions.values())
             values = np.clip(np.array([weights[i] for i in keep], dtype=np.float64), 0.0, 1.0)
             blends = tuple(blends)
-        lay = self._layout(tuple(pose.bones), blends)
+        eyes = self._eye_rotations(pose)
+        lay = self._layout(tuple(pose.bones) + tuple(eyes), blends)
         # (B, 7) floats per bone: Unity local position, Unity local rotation, as big-endian float32.
         data = lay.floats
-        data[:, 3:] = vrm1_to_unity_rotation(pose.rotations)
+        rotations = np.concatenate([pose.rotations, list(eyes.values())]) if eyes else pose.rotations
+        data[:, 3:] = vrm1_to_unity_rotation(rotations)
         if lay.hips >= 0:
             data[lay.hips, :3] = vrm1_to_unity_position(pose.hips_position)
         raw = data.astype(">f4").tobytes()
@@ -279,7 +305,7 @@ class _Layout:
     """Per bone list: message prefixes, rest positions and how messages split into bundles."""
 
     def __init__(self, bones: tuple[str, ...], skeleton: Skeleton, root_size: int,
-                 blends: tuple[bytes, ...] | None = None):
+                 blends: tuple[bytes, ...] | None = None, eyes: Mapping[str, np.ndarray] | None = None):
         unknown = [b for b in bones if b not in UNITY_NAME]
         if unknown:
             raise ValueError(f"pose has bones without a Unity name: {', '.join(unknown)}")
@@ -288,9 +314,11 @@ class _Layout:
         rest_local = skeleton.rest_local
         for i, b in enumerate(bones):
             # A bone the skeleton lacks keeps zero translation (only rotations matter for it).
+            # "+ 0.0" turns the conversion's −0.0 into 0.0 (same value, tidier dumps).
             if skeleton.has(b):
-                # "+ 0.0" turns the conversion's −0.0 into 0.0 (same value, tidier dumps).
                 self.floats[i, :3] = vrm1_to_unity_position(rest_local[skeleton.index[b]]) + 0.0
+            elif eyes and b in eyes:   # an eye bone: its rest offset from the head
+                self.floats[i, :3] = vrm1_to_unity_position(eyes[b]) + 0.0
         self.hips = bones.index("hips") if "hips" in bones else -1
         ok_size = len(osc_message(OK, "iiii", 1, 3, 0, 1))  # the longer form
         t_size = len(_T_PREFIX) + 4
@@ -314,9 +342,10 @@ def _pack(sizes: list[int], budget: int) -> list[tuple[int, int]]:
     return groups
 
 
-def encode_frame(pose: Pose, skeleton: Skeleton, t: float, profile: str | VmcProfile = "default") -> list[bytes]:
+def encode_frame(pose: Pose, skeleton: Skeleton, t: float, profile: str | VmcProfile = "default",
+                 eyes: Mapping[str, np.ndarray] | None = None) -> list[bytes]:
     """One-shot :meth:`VmcEncoder.encode` (build a VmcEncoder for a stream instead)."""
-    return VmcEncoder(skeleton, profile).encode(pose, t)
+    return VmcEncoder(skeleton, profile, eyes).encode(pose, t)
 
 
 # --------------------------------------------------------------------------------------------------

@@ -60,19 +60,31 @@ class Avatar:
         """``(B,)`` the glTF node of each of ``skeleton.names``."""
         return np.array([self.bone_nodes[b] for b in self.skeleton.names], dtype=np.int64)
 
-    def raw_rotations(self, normalized: np.ndarray) -> np.ndarray:
-        """``(..., B, 4)`` normalized local rotations of ``skeleton.names`` → the bone nodes' local
-        rotations in the file's space, as three-vrm maps normalized to raw bones:
+    def raw_rotations(self, normalized: np.ndarray, bones: tuple[str, ...] | None = None) -> np.ndarray:
+        """``(..., B, 4)`` normalized local rotations of ``bones`` (default ``skeleton.names``; any
+        of ``bone_nodes``, e.g. the eyes) → the bone nodes' local rotations in the file's space, as
+        three-vrm maps normalized to raw bones:
         ``raw = P⁻¹ · n · P · R`` (n turned into the file's space first; P = the bone node's parent's
         rest WORLD rotation, R = the node's rest LOCAL rotation). The rest pose maps to the rest pose."""
         n = self.format.from_normalized_rotation(normalized)
-        nodes = self.skeleton_nodes
+        nodes = self.skeleton_nodes if bones is None else np.array([self.bone_nodes[b] for b in bones], dtype=np.int64)
         parent = self.parent[nodes]
         # Columns normalised first so that a scaled ancestor does not leak into the rotation.
         m = self.node_world[np.maximum(parent, 0), :3, :3]
         p = quat.from_matrix(m / np.linalg.norm(m, axis=-2, keepdims=True))
         p[parent < 0] = quat.IDENTITY
         return quat.mul(quat.mul(quat.conj(p), n), quat.mul(p, self.local_rotation[nodes]))
+
+    @property
+    def look_at_eyes(self) -> dict[str, np.ndarray]:
+        """The eye bones its gaze turns — ``leftEye``/``rightEye``, those it has, when its lookAt is
+        ``bone`` type; none for an ``expression`` lookAt — each with its rest offset from the head
+        bone (VRM1 normalized, metres: normalized bones have no rest rotation)."""
+        if self.expressions is not None and self.expressions.look_at.type != "bone":
+            return {}
+        head = self.format.to_normalized_position(self.node_world[self.bone_nodes["head"], :3, 3])
+        return {e: self.format.to_normalized_position(self.node_world[self.bone_nodes[e], :3, 3]) - head
+                for e in ("leftEye", "rightEye") if e in self.bone_nodes}
 
     def raw_hips_translation(self, hips: np.ndarray) -> np.ndarray:
         """``(..., 3)`` hips positions (normalized world, metres) → the hips node's translation in
