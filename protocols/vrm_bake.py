@@ -18,7 +18,12 @@ The face: the poses' expression weights drive the avatar's own expression binds 
 under its VRM 1.0 name (``a`` → ``aa`` …). A target's weight is its rest weight plus the sum of
 ``expression weight × bind weight`` over the expressions that bind it, clipped to [0, 1]; a binary
 expression (``isBinary``) counts as 1 above 0.5 and 0 below, as UniVRM and three-vrm apply it.
-Material binds, the expressions' override rules and the gaze (eye bones) are not baked.
+Material binds and the expressions' override rules are not baked.
+
+The gaze: for an avatar whose lookAt is ``bone`` type, the poses' ``look_at`` turns its eye bone
+nodes (those it has) through its own range maps (``core.face_expressions.eye_rotations``, as the
+live solve does; a frame without a gaze looks ahead), mapped to raw as the other bones. An
+``expression`` lookAt's lookUp/Down/Left/Right weights are among the poses' expressions already.
 """
 from __future__ import annotations
 
@@ -27,6 +32,7 @@ import os
 
 import numpy as np
 
+from posebridge.core.face_expressions import LookAtSpec, eye_rotations
 from posebridge.core.pose import Pose
 from posebridge.protocols import FormatError
 from posebridge.protocols.files import write_atomic
@@ -73,6 +79,20 @@ def _morph_channels(gltf: dict, tracks: Tracks) -> list[tuple[int, str, np.ndarr
             for node, acc in sorted(per_node.items())]
 
 
+def _eye_rotations(avatar: Avatar, tracks: Tracks) -> tuple[tuple[str, ...], np.ndarray]:
+    """The eye bones the gaze turns (see the module docstring) and their ``(N, E, 4)`` normalized
+    local rotations from ``tracks.look_at``; none without a gaze or eye bones."""
+    eyes = tuple(e for e in avatar.look_at_eyes if e not in avatar.skeleton.index)
+    if tracks.look_at is None or not eyes:
+        return (), np.zeros((len(tracks.times), 0, 4))
+    spec = avatar.expressions.look_at if avatar.expressions is not None else LookAtSpec.default("bone")
+    out = np.empty((len(tracks.times), len(eyes), 4))
+    for i, (yaw, pitch) in enumerate(tracks.look_at.tolist()):
+        q = eye_rotations(spec, yaw, pitch)
+        out[i] = [q[e] for e in eyes]
+    return eyes, out
+
+
 def check_bakeable(avatar: Avatar) -> None:
     """FormatError (one line) unless motion can be baked into ``avatar``: its buffer 0 is the GLB's
     own BIN chunk and every view and accessor lies inside it (checked before a session is
@@ -91,6 +111,10 @@ def bake(avatar: Avatar, poses: list[Pose], fps: float | None = None):
     gltf = copy.deepcopy(avatar.glb.json)
     nodes_idx = avatar.skeleton_nodes
     raw = avatar.raw_rotations(tracks.rotations)
+    eyes, eye_rot = _eye_rotations(avatar, tracks)
+    if eyes:   # the eye bones as further rotation columns
+        nodes_idx = np.concatenate([nodes_idx, [avatar.bone_nodes[e] for e in eyes]])
+        raw = np.concatenate([raw, avatar.raw_rotations(eye_rot, eyes)], axis=1)
     hips = avatar.raw_hips_translation(tracks.hips)
     h = skel.index["hips"]
     for node in nodes_idx:
