@@ -361,7 +361,7 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
             write_poses(out, poses, skel, avatar, header, args.fps, args.tolerance)
         return Converted(len(poses), None, "", _span(poses[0].t, poses[-1].t, len(poses)))
 
-    inferred, tracked, size = "", None, None
+    inferred, tracked = "", None
     if _suffix(inp, LANDMARK_INPUTS):
         # Read in bulk, as arrays; image rows are kept only where they are written back out.
         progress.stage("reading")
@@ -385,7 +385,9 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
                                                                True, require_person)
         lm_out = None
         lm = LandmarkArrays.from_frames(collected)
-        size = next((f.image_size for f in collected if f.image_size is not None), None)
+    # The source frame's size (a landmark file's header, inference's frames): the camera model's
+    # and the face's aspect ratio; None (an old file): --camera-aspect, 16:9 by default.
+    size = lm.image_size
     if not len(lm):
         raise UserError(f"{inp}: no usable frames")
 

@@ -157,9 +157,14 @@ class JsonlJournal:
     #: Header keys whose values must agree for frames to be appended to an existing journal.
     MATCH: tuple[str, ...] = ()
 
-    def __init__(self, path: str | os.PathLike, header: dict, append: bool = False):
+    def __init__(self, path: str | os.PathLike, header: dict, append: bool = False, *, defer_header: bool = False):
+        """``defer_header``: a new journal's header line waits for the first :meth:`write_obj`
+        (or :meth:`close`), so that a subclass can complete it from the first frame
+        (:attr:`pending_header`); the file is created (or emptied) now all the same."""
         self.path = Path(path)
         self.appended_to: JournalEnd | None = None
+        #: A new journal's header not written yet (``defer_header``); None once it is.
+        self.pending_header: dict | None = None
         if append and size_if_file(self.path) > 0:
             end = read_journal_end(self.path)
             for key in ("format", "version", *self.MATCH):
@@ -174,16 +179,24 @@ class JsonlJournal:
             self._fh.flush()
         else:
             self._fh = open_journal(self.path)
-            self.write_obj(header)
+            if defer_header:
+                self.pending_header = dict(header)
+            else:
+                self.write_obj(header)
 
     def write_obj(self, obj: dict) -> None:
         if self._fh is None:
             raise ValueError(f"{self.path}: journal is closed")
-        self._fh.write(json_line(obj))
+        head, self.pending_header = self.pending_header, None
+        # (a deferred header goes out with the first frame, in the same flush)
+        self._fh.write((json_line(head) if head is not None else "") + json_line(obj))
         self._fh.flush()
 
     def close(self) -> None:
         if self._fh is not None:
+            if self.pending_header is not None:      # no frame came: the header alone, as ever
+                head, self.pending_header = self.pending_header, None
+                self._fh.write(json_line(head))
             self._fh.close()
             self._fh = None
 

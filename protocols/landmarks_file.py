@@ -7,6 +7,7 @@ only for the lines that fail); ``iter_landmark_file`` reads line by line.
 from __future__ import annotations
 
 import codecs
+import dataclasses
 import json
 import math
 import os
@@ -30,12 +31,22 @@ FORMAT = "posebridge.landmarks"
 VERSION = 1
 
 
+#: The largest frame side (pixels) a header's ``image_size`` may give: beyond it, no camera's.
+MAX_IMAGE_SIDE = 65536
+
+
 @dataclass
 class LandmarkHeader:
+    """Line 1 of a landmark file. ``fps``: the source's frame rate; ``source``: its name;
+    ``image_size``: the source frame's ``(width, height)`` in pixels, where known (the camera
+    model's aspect ratio for root motion and the face: CONTRACT.md's optional ``image_size``);
+    ``extra``: any other keys, kept as read."""
+
     fps: float | None = None
     source: str | None = None
     skeleton: str = "blazepose33"
     extra: dict = field(default_factory=dict)
+    image_size: tuple[int, int] | None = None
 
     def to_json(self) -> dict:
         d = {"format": FORMAT, "version": VERSION, "skeleton": self.skeleton}
@@ -43,8 +54,24 @@ class LandmarkHeader:
             d["fps"] = float(self.fps)
         if self.source is not None:
             d["source"] = self.source
+        if self.image_size is not None:
+            d["image_size"] = [int(self.image_size[0]), int(self.image_size[1])]
         d.update(self.extra)
         return d
+
+
+def parse_image_size(value, what: str) -> tuple[int, int]:
+    """A header's ``image_size``: ``[width, height]``, two integers in 1..MAX_IMAGE_SIDE pixels.
+    FormatError (one line, led by ``what``) for anything else: a wrong size is a wrong camera
+    model, so it is refused rather than ignored."""
+    ok = (isinstance(value, list) and len(value) == 2
+          and all(isinstance(v, int) and not isinstance(v, bool) and 0 < v <= MAX_IMAGE_SIDE for v in value))
+    if not ok:
+        shown = json.dumps(value)
+        shown = shown if len(shown) <= 40 else shown[:40] + "…"
+        raise FormatError(f"{what}: bad \"image_size\" {shown}: expected [width, height], two whole numbers "
+                          f"of pixels from 1 to {MAX_IMAGE_SIDE}")
+    return int(value[0]), int(value[1])
 
 
 def _rows_to_json(rows: np.ndarray | None) -> list | None:
@@ -230,9 +257,11 @@ def _parse_header(line: str, path) -> LandmarkHeader:
         raise FormatError(f"{path}:1: unsupported skeleton {head.get('skeleton')!r}")
     fps = head.get("fps")
     fps = float(fps) if isinstance(fps, (int, float)) and not isinstance(fps, bool) and fps > 0 else None
-    extra = {k: v for k, v in head.items() if k not in ("format", "version", "skeleton", "fps", "source")}
+    size = None if "image_size" not in head else parse_image_size(head["image_size"], f"{path}:1")
+    extra = {k: v for k, v in head.items()
+             if k not in ("format", "version", "skeleton", "fps", "source", "image_size")}
     src = head.get("source")
-    return LandmarkHeader(fps=fps, source=src if isinstance(src, str) else None, extra=extra)
+    return LandmarkHeader(fps=fps, source=src if isinstance(src, str) else None, extra=extra, image_size=size)
 
 
 def iter_landmark_file(path: str | os.PathLike, report: ReadReport | None = None
@@ -258,6 +287,7 @@ def iter_landmark_file(path: str | os.PathLike, report: ReadReport | None = None
         fh.close()
         raise FormatError(f"{path}: empty file, expected a landmark file header")
     header = _parse_header(first, path)
+    size = header.image_size
 
     def frames() -> Iterator[LandmarkFrame]:
         last_t = -math.inf
@@ -293,6 +323,7 @@ def iter_landmark_file(path: str | os.PathLike, report: ReadReport | None = None
                     report.skipped.append((line_no, f"'t' goes backwards ({frame.t} after {last_t})"))
                     continue
                 last_t = frame.t
+                frame.image_size = size        # (a frame line holds no size: the file's is every frame's)
                 yield frame
 
     return header, frames()
@@ -385,7 +416,9 @@ class LandmarkArrays:
     ``tracked`` is False (no person). image: ``(N, 33, 5)`` MediaPipe image rows, zeros where
     ``has_image`` is False; None when the reader was asked not to keep them. left_hand, right_hand:
     the subject's own hands (:class:`HandArrays`), None when no frame has that hand. face: one
-    FaceLandmarks or None per frame, None when no frame has a face.
+    FaceLandmarks or None per frame, None when no frame has a face. image_size: the source
+    frame's ``(width, height)`` in pixels (a file's header ``image_size``; frames': the first
+    one's that has one), None when unknown.
     """
 
     t: np.ndarray
@@ -396,6 +429,7 @@ class LandmarkArrays:
     left_hand: HandArrays | None = None
     right_hand: HandArrays | None = None
     face: list[FaceLandmarks | None] | None = None
+    image_size: tuple[int, int] | None = None
 
     def __len__(self) -> int:
         return len(self.t)
@@ -406,8 +440,8 @@ class LandmarkArrays:
 
     def frames(self) -> list[LandmarkFrame]:
         """One LandmarkFrame per frame (rows are views into these arrays)."""
-        im, hi = self.image, self.has_image
-        out = [LandmarkFrame(t, w if tr else None, im[i] if im is not None and hi[i] else None)
+        im, hi, size = self.image, self.has_image, self.image_size
+        out = [LandmarkFrame(t, w if tr else None, im[i] if im is not None and hi[i] else None, size)
                for i, (t, w, tr) in enumerate(zip(self.t.tolist(), self.world, self.tracked.tolist()))]
         if self.left_hand is not None or self.right_hand is not None:
             for i, f in enumerate(out):
@@ -432,7 +466,8 @@ class LandmarkArrays:
         return cls(t, world, tracked, image, has_image,
                    HandArrays.from_hands([getattr(f, "left_hand", None) for f in frames]),
                    HandArrays.from_hands([getattr(f, "right_hand", None) for f in frames]),
-                   faces if any(f is not None for f in faces) else None)
+                   faces if any(f is not None for f in faces) else None,
+                   next((f.image_size for f in frames if f.image_size is not None), None))
 
 
 def _needs_line_reader(data: bytes, start: int) -> bool:
@@ -478,7 +513,9 @@ def read_landmark_arrays(path: str | os.PathLike, report: ReadReport | None = No
             if not text.strip():
                 raise FormatError(f"{path}: empty file, expected a landmark file header")
             header = _parse_header(text, path)
-            return header, _read_frames_in_blocks(fh, report, keep_image)
+            arrays = _read_frames_in_blocks(fh, report, keep_image)
+            arrays.image_size = header.image_size
+            return header, arrays
         except _UseLineReader:
             pass
         except OSError as exc:
@@ -685,13 +722,33 @@ def load_landmark_arrays(path, fps: float | None = None, report: ReadReport | No
 
 class LandmarkJournal(JsonlJournal):
     """Appends frames to a ``.landmarks.jsonl`` file, flushed each frame so a crash loses ≤ 1 frame.
-    ``append``: add to an existing journal of the same skeleton (see ``JsonlJournal``)."""
+    ``append``: add to an existing journal of the same skeleton (see ``JsonlJournal``).
+
+    The header's ``image_size``, where ``header`` lacks one, is the first frame's: a new journal's
+    line 1 is written with its first frame (or on close, when none came), since a source's frame
+    size is known only once it delivers. Appending frames of another size than an existing
+    journal's header states is refused (FormatError, before any of them is written): replayed,
+    they would take the file's camera model. A journal without the key takes any frames, as before.
+    """
 
     MATCH = ("skeleton",)
 
     def __init__(self, path: str | os.PathLike, header: LandmarkHeader, append: bool = False):
-        super().__init__(path, header.to_json(), append)
+        super().__init__(path, header.to_json(), append, defer_header=header.image_size is None)
+        self._header = header
+        end = self.appended_to
+        # The size the frames must have (an appended journal's, as stated), and whether checked.
+        self._file_size = end.header.get("image_size") if end is not None else None
+        self._sized = self._file_size is None
 
     def write(self, frame: LandmarkFrame) -> None:
+        size = frame.image_size
+        if self.pending_header is not None and size is not None:
+            self.pending_header = dataclasses.replace(self._header, image_size=tuple(size)).to_json()
+        if not self._sized and size is not None:
+            if list(size) != self._file_size:
+                raise FormatError(f"{self.path}: cannot append: its header has image_size {self._file_size}, "
+                                  f"this recording's frames are {size[0]} x {size[1]}; record to another file")
+            self._sized = True
         self.write_obj(frame_to_json(frame))
 

@@ -128,8 +128,8 @@ class PoseEstimator:
         if self.face is not None:
             face = self.face.process(bgr, t, pose_image=None).face
         h, w = bgr.shape[:2]
-        found = left is not None or right is not None or face is not None
-        return LandmarkFrame(float(t), None, None, image_size=(int(w), int(h)) if found else None,
+        # (the size also without a person: a landmark journal's header takes its first frame's)
+        return LandmarkFrame(float(t), None, None, image_size=(int(w), int(h)),
                              left_hand=left, right_hand=right, face=face)
 
     def process(self, image_bgr: np.ndarray, t: float) -> LandmarkFrame:
