@@ -386,7 +386,7 @@ def convert_input(inp: str, outputs: list[str], args: argparse.Namespace, skel: 
         lm_out = None
         lm = LandmarkArrays.from_frames(collected)
     # The source frame's size (a landmark file's header, inference's frames): the camera model's
-    # and the face's aspect ratio; None (an old file): --camera-aspect, 16:9 by default.
+    # and the face's aspect ratio; None (an old file): the configured camera_aspect, 16:9.
     size = lm.image_size
     if not len(lm):
         raise UserError(f"{inp}: no usable frames")
