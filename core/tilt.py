@@ -35,6 +35,8 @@ jit_cache.install()     # before any @njit(cache=True)
 STILL_SPEED = 0.3       # m/s: a sole point slower than this over STILL_SPAN is standing
 STILL_SPAN = 0.15       # s
 LOW_BAND = 0.05         # m above the floor estimate (or the lowest sole point before there is one)
+#: The low band widens by this many standard errors of the floor's height away from its evidence.
+BAND_SIGMAS = 2.0
 SOLE_STEP = 0.035       # m: heels this far above the toes' plane are raised (on the balls of the feet)
 MEMORY_S = 30.0         # s: time constant of the evidence's forgetting
 MIN_FLOOR_POINTS = 40.0     # weighted points before the floor counts…
@@ -271,6 +273,8 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
     balanced = False
     if have_soles:
         # The floor's height along up: from the evidence if any, else the lowest sole point now.
+        w = 1.0
+        pp, pr = math.radians(PRIOR_PITCH_DEG) ** 2, math.radians(PRIOR_ROLL_DEG) ** 2
         if have_floor:
             w = st[o + T_W]
             floor_h = (fx * st[o + T_W + 1] + fy * st[o + T_W + 2] + fz * st[o + T_W + 3]) / w
@@ -303,7 +307,18 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
                 dz = soles[j, 2] - st[best + 1 + 4 * j + 2]
                 still[j] = math.sqrt(dx * dx + dy * dy + dz * dz) <= STILL_SPEED * span
             for j in range(4):
-                if not still[j] or height[j] > LOW_BAND:
+                # A point away from the evidence is low within BAND_SIGMAS of the floor's height
+                # error there (its tilt's error toward pitch and roll, times how far that way): a
+                # floor first seen over a stride and tipped by a few degrees must not shut out the
+                # walk that would right it.
+                band = LOW_BAND
+                if have_floor:
+                    dx = soles[j, 0] - st[o + T_W + 1] / w
+                    dz = soles[j, 2] - st[o + T_W + 3] / w
+                    # (the errors as the prior leaves them: P C / (P + C) each way)
+                    var = dz * dz * f_pp * pp / (pp + f_pp) + dx * dx * f_rr * pr / (pr + f_rr)
+                    band += BAND_SIGMAS * math.sqrt(max(var, 0.0))
+                if not still[j] or height[j] > band:
                     continue
                 _add_point(st, o + T_W, soles[j, 0], soles[j, 1], soles[j, 2])
                 if j % 2 == 1:      # (left toe, right toe)

@@ -385,3 +385,15 @@ def test_raised_heels_are_left_off_the_floor():
         assert np.array_equal(chosen, every) and deg(chosen) < 1.0, (rise, deg(chosen))
     chosen, every, toes_only = floors(0.045)
     assert np.array_equal(chosen, toes_only) and deg(chosen) < 0.5 and deg(every) > 2.0, (deg(chosen), deg(every))
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+@pytest.mark.parametrize("clip", CLIPS)
+def test_other_noise_seeds_live(clip, seed):
+    """The lean bar live on other noise draws, every pitch. With seed 2 the walk's first floor came
+    out 6° tipped, and the low band, measured from that floor, shut out every sole point the walk
+    put further away: 6° of lean for 15 s (median 5.5–6.2°). The band now widens with the floor's
+    height error away from its evidence (tilt.BAND_SIGMAS)."""
+    for pitch in (0.0, 20.0, 35.0):
+        s, _, tilts = _run(default_skeleton(), clip, pitch, SolverConfig(), True, seed=seed)
+        assert s["up.med"] <= 4.0 and tilts[-1]["source"] == "floor", (pitch, s)
