@@ -35,6 +35,8 @@ jit_cache.install()     # before any @njit(cache=True)
 STILL_SPEED = 0.3       # m/s: a sole point slower than this over STILL_SPAN is standing
 STILL_SPAN = 0.15       # s
 LOW_BAND = 0.05         # m above the floor estimate (or the lowest sole point before there is one)
+#: Frames between two judgements of whether the heels are raised (tilt._floor).
+PICK_FRAMES = 8
 #: The low band widens by this many standard errors of the floor's height away from its evidence.
 BAND_SIGMAS = 2.0
 SOLE_STEP = 0.035       # m: heels this far above the toes' plane are raised (on the balls of the feet)
@@ -79,8 +81,9 @@ T_W = 7                 # floor evidence: weight, Σw·p (3), Σw·p pᵀ (6: xx
 T_BODY = 17             # body evidence: weight, Σw·up (3)
 T_TOE = 21              # the toe points' share of the floor evidence, laid out as T_W's (10)
 T_BENT = 31             # balanced-on-bent-legs evidence: weight, Σw·up (3)
-T_RING_K = 35           # ring frames pushed
-T_RING = 36
+T_PICK = 35             # 1.0 while the floor is the toes' plane (re-judged every PICK_FRAMES)
+T_RING_K = 36           # ring frames pushed
+T_RING = 37
 T_SIZE = T_RING + RING * _RING_ROW
 
 
@@ -216,11 +219,19 @@ def _add_point(st, b, px, py, pz):
 
 
 @njit(cache=True)
-def _floor(st, o, ux, uy, uz):
+def _floor(st, o, ux, uy, uz, recheck):
     """The floor (:func:`_floor_normal`'s answer) from every still, low sole point, or from the
     toe points alone where the heels' stand higher than SOLE_STEP above the toes' plane (a person
     on the balls of the feet: the heels are not on the floor, and a plane through both, tipped along
-    the feet, would fit them as well as the floor)."""
+    the feet, would fit them as well as the floor). Which of the two is judged again when
+    ``recheck`` (the choice kept at ``T_PICK`` in between: one eigen-solve a frame, not two)."""
+    if not recheck:
+        if st[o + T_PICK] > 0.0:
+            tx, ty, tz, tpp, tpr, trr = _plane(st, o + T_TOE, ux, uy, uz)
+            if tx != 0.0 or ty != 0.0 or tz != 0.0:
+                return tx, ty, tz, tpp, tpr, trr
+        return _floor_normal(st, o, ux, uy, uz)
+    st[o + T_PICK] = 0.0
     nx, ny, nz, cpp, cpr, crr = _floor_normal(st, o, ux, uy, uz)
     tx, ty, tz, tpp, tpr, trr = _plane(st, o + T_TOE, ux, uy, uz)
     w_toe = st[o + T_TOE]
@@ -234,6 +245,7 @@ def _floor(st, o, ux, uy, uz):
         n_c = tx if c == 0 else (ty if c == 1 else tz)
         rise += n_c * (heel_mean - st[o + T_TOE + 1 + c] / w_toe)
     if rise > SOLE_STEP:
+        st[o + T_PICK] = 1.0
         return tx, ty, tz, tpp, tpr, trr
     return nx, ny, nz, cpp, cpr, crr
 
@@ -259,7 +271,7 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
     # The floor as the evidence so far has it (one 3 × 3 eigen-solve a frame: it serves both the
     # low-point test and this frame's estimate, which thus lags the evidence by a frame).
     ref = (ux, uy, uz) if st[o + T_HAVE] > 0.0 else (0.0, -1.0, 0.0)
-    fx, fy, fz, f_pp, f_pr, f_rr = _floor(st, o, ref[0], ref[1], ref[2])
+    fx, fy, fz, f_pp, f_pr, f_rr = _floor(st, o, ref[0], ref[1], ref[2], int(st[o + T_RING_K]) % PICK_FRAMES == 0)
     have_floor = fx != 0.0 or fy != 0.0 or fz != 0.0
     # --- the floor: still, low sole points.
     k = int(st[o + T_RING_K])

@@ -375,7 +375,7 @@ def test_raised_heels_are_left_off_the_floor():
             if j < n:
                 tilt._add_point(st, tilt.T_TOE, *p)
         return [np.array(f(st, o, 0.0, -1.0, 0.0)[:3]) for f, o in
-                ((tilt._floor, 0), (tilt._floor_normal, 0), (tilt._plane, tilt.T_TOE))]
+                ((lambda *a: tilt._floor(*a, True), 0), (tilt._floor_normal, 0), (tilt._plane, tilt.T_TOE))]
 
     def deg(u):
         return np.degrees(np.arccos(-u[1]))
