@@ -144,12 +144,25 @@ def test_appending_frames_of_another_size_is_refused(tmp_path):
 
 
 # ---- writers -------------------------------------------------------------------------------------
-def test_convert_writes_the_images_size(tmp_path):
+def test_convert_and_run_record_write_the_images_size(tmp_path):
+    h, w = cv2.imread(str(POSE_JPG)).shape[:2]      # the image's own size, read by OpenCV
     out = tmp_path / "p.landmarks.jsonl"
     assert posebridge(["convert", str(POSE_JPG), "-o", str(out), "--no-hands", "--no-face"]) == 0
-    h, w = cv2.imread(str(POSE_JPG)).shape[:2]      # the image's own size, read by OpenCV
     assert _header_line(out)["image_size"] == [w, h]
     assert read_landmark_file(out)[0].image_size == (w, h)
+    # run --record: the journal's header, written with its first frame, has the source's size.
+    p = _run(["run", "--source", str(POSE_JPG), "--no-ws", "--no-vmc", "--log-interval", "0", "--no-hands",
+              "--no-face", "--record", "r.landmarks.jsonl"], tmp_path)
+    assert p.returncode == 0 and "Traceback" not in p.stderr, p.stderr
+    assert _header_line(tmp_path / "r.landmarks.jsonl")["image_size"] == [w, h]
+    assert len(read_landmark_file(tmp_path / "r.landmarks.jsonl")[1]) == 1
+    # A frame with nobody in it has a size all the same (a recording may start before anyone is seen).
+    blank = tmp_path / "blank.png"
+    cv2.imwrite(str(blank), np.full((240, 320, 3), 128, np.uint8))
+    out = tmp_path / "blank.landmarks.jsonl"
+    assert posebridge(["convert", str(blank), "-o", str(out), "--no-hands", "--no-face"]) == 0
+    assert _header_line(out)["image_size"] == [320, 240]
+    assert [f.world for f in read_landmark_file(out)[1]] == [None]
 
 
 # ---- readers: the root motion's camera model -----------------------------------------------------
