@@ -190,6 +190,10 @@ def test_a_replayed_walk_solves_with_the_files_aspect(tmp_path, size):
     np.testing.assert_allclose(hips["sized"], direct, atol=2e-6)
     # Dropped, the key's absence means 16:9: the hips walk somewhere else (measured ≥ 0.2 m median).
     assert np.median(np.linalg.norm(hips["unsized"] - direct, axis=1)) > 0.1
+    # batch from the landmark file: convert's bytes.
+    p = _run(["batch", str(sized), "-o", str(tmp_path / "out"), "--to", "pose.jsonl", "--workers", "1"], tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert (tmp_path / "out" / "walk.pose.jsonl").read_bytes() == (tmp_path / "sized.pose.jsonl").read_bytes()
 
 
 # ---- readers: the face -----------------------------------------------------------------------------
