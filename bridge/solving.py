@@ -129,7 +129,7 @@ class FacePoses:
 
     target: the avatar's ``Avatar.expressions`` (None: the bundled mannequin, which has none: the
     VRM 1.0 presets, a bone lookAt). aspect: the frame's width / height where a frame does not say
-    (a landmark file keeps no frame size): the solver's camera model's. A frame without a face (or
+    (a landmark file without a header ``image_size``): the solver's camera model's. A frame without a face (or
     one whose points are unusable) resets the smoothing once and gives None: no expressions.
 
     Eye bones: for a bone lookAt the solve's leftEye/rightEye rotations go on the Pose as
