@@ -132,3 +132,21 @@ def project(points: np.ndarray, rot: np.ndarray, t, width: int = 640, height: in
     img = np.stack([x, y, z], 1)
     assert img.shape == (COUNT, 3)
     return img, m
+
+
+def face_kit():
+    """``(canonical, blendshape_model)``: FaceLandmarker's canonical face (468 × 3, cm) and its
+    installed blend shape model (posebridge.inference.face.BlendshapeModel). A missing model is a
+    clear failure, not a skip: CI installs the models."""
+    import pytest
+
+    from posebridge.inference import models
+    try:
+        paths = models.ensure_models(keys=models.FACE_MODELS)
+        from posebridge.inference.face import BlendshapeModel
+        from posebridge.inference.face_geometry import FaceGeometry
+        from posebridge.inference.runtime import make_session
+        canonical = FaceGeometry.from_file(models.face_geometry_path()).canonical
+    except models.ModelsUnavailable as exc:
+        pytest.fail(f"{exc} (CI: ./dev.sh test runs `posebridge models install` first)")
+    return canonical, BlendshapeModel(make_session(paths["face_blendshapes"]))

@@ -21,7 +21,6 @@ import face_synth as fs
 from posebridge.core import face_expressions as fx
 from posebridge.core import quat
 from posebridge.core.face_landmarks import BLENDSHAPE_INDEX, BLENDSHAPE_NAMES, FaceLandmarks
-from posebridge.inference import models
 
 GOLDEN = Path(__file__).with_name("fixtures") / "golden" / "holistic"
 W, H = 640, 480
@@ -30,16 +29,7 @@ RAW = fx.FaceSettings(smooth=False, auto_calibrate=False)
 
 @pytest.fixture(scope="module")
 def kit():
-    try:
-        paths = models.ensure_models(keys=models.FACE_MODELS)
-        from posebridge.inference.face import BlendshapeModel
-        from posebridge.inference.face_geometry import FaceGeometry
-        from posebridge.inference.runtime import make_session
-
-        geometry = FaceGeometry.from_file(models.face_geometry_path())
-    except models.ModelsUnavailable as exc:  # a clear failure, not a skip: CI must install the models
-        pytest.fail(f"{exc} (CI: ./dev.sh test runs `posebridge models install` first)")
-    return geometry.canonical, BlendshapeModel(make_session(paths["face_blendshapes"]))
+    return fs.face_kit()
 
 
 def _face(kit, e: fs.Expression, head=(0, 0, 0), t=(0, 0, -45), blend=True, matrix=True) -> FaceLandmarks:

@@ -29,7 +29,6 @@ import face_synth as fs
 from test_run import EXE, Receiver, _env, _read_banner, _start
 from posebridge.core.face_landmarks import FaceLandmarks
 from posebridge.core.landmarks import LandmarkFrame
-from posebridge.inference import models
 from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal, read_landmark_file
 from posebridge.protocols.pose_file import read_pose_file
 
@@ -38,8 +37,8 @@ FIXTURES = ROOT / "tests" / "fixtures"
 FACE_PAN = FIXTURES / "footage" / "face_pan.mp4"
 GRACE = FIXTURES / "footage" / "grace_hopper.jpg"
 GOLDEN = FIXTURES / "golden" / "holistic"
-#: The synthetic frame: 16:9, the camera model's default aspect, which a replay assumes since a
-#: landmark file keeps no frame size (a face of another aspect would un-project a little off).
+#: The synthetic frame: 16:9, the camera model's default aspect (the file written here has no
+#: ``image_size`` in its header, so a replay assumes it; tests/test_image_size.py covers other sizes).
 W, H = 1280, 720
 FPS = 30.0
 #: The synthetic clip: (seconds, expression); the first second is the auto-calibration's neutral face.
@@ -51,15 +50,7 @@ VRM0_PRESETS = {"A", "I", "U", "E", "O", "Blink", "Blink_L", "Blink_R", "Joy", "
 def synthetic_file(tmp_path_factory) -> Path:
     """A landmark file: a body (the bundled sample's first frame) and a synthetic face that rests,
     blinks fully, opens the jaw to 0.75, then is gone."""
-    try:
-        paths = models.ensure_models(keys=models.FACE_MODELS)
-        from posebridge.inference.face import BlendshapeModel
-        from posebridge.inference.face_geometry import FaceGeometry
-        from posebridge.inference.runtime import make_session
-        canonical = FaceGeometry.from_file(models.face_geometry_path()).canonical
-    except models.ModelsUnavailable as exc:   # a clear failure: CI installs the models
-        pytest.fail(f"{exc} (CI: ./dev.sh test runs `posebridge models install` first)")
-    bm = BlendshapeModel(make_session(paths["face_blendshapes"]))
+    canonical, bm = fs.face_kit()
     from posebridge.sources import SAMPLE_RECORDING as sample
     body = read_landmark_file(sample)[1][0]
     path = tmp_path_factory.mktemp("face") / "synthetic.landmarks.jsonl"
@@ -238,8 +229,8 @@ def test_convert_writes_faces_then_expressions(tmp_path):
     """convert face_pan.mp4 → .landmarks.jsonl: the face of every frame, as Tasks FaceLandmarker's
     VIDEO mode found it (≤ 3 px median at 640 px, issue 16's bar); → .pose.jsonl: the expressions of
     a resting face (eyes open, mouth closed: the photo is panned and rolled ±25°); the landmark
-    file → .pose.jsonl: expressions exactly where the file has a face (their values are not checked
-    here: a landmark file keeps no frame size, so its square frames un-project as 16:9 ones)."""
+    file → .pose.jsonl: expressions exactly where the file has a face (their values are checked on
+    synthetic faces of known expression in test_image_size.py and above)."""
     p = _run(["convert", str(FACE_PAN), "-o", "f.landmarks.jsonl"], tmp_path, timeout=240)
     assert p.returncode == 0, p.stderr
     header, frames = read_landmark_file(tmp_path / "f.landmarks.jsonl")

@@ -26,7 +26,6 @@ from posebridge.cli import main as posebridge
 from posebridge.core.face_landmarks import FaceLandmarks
 from posebridge.core.landmarks import LandmarkFrame
 from posebridge.core.solver import Solver, SolverConfig
-from posebridge.inference import models
 from posebridge.protocols import FormatError
 from posebridge.protocols.journal import json_line
 from posebridge.protocols.landmarks_file import (LandmarkHeader, LandmarkJournal, iter_landmark_file,
@@ -206,15 +205,7 @@ NEUTRAL_FRAMES, JAW_FRAMES = 36, 30          # the first second is the auto-cali
 def square_face(tmp_path_factory) -> Path:
     """A landmark file of a 720 × 720 source: a body and a synthetic face, neutral for 1.2 s, then
     the jaw opened to ``JAW`` for 1 s; the header says the size."""
-    try:
-        paths = models.ensure_models(keys=models.FACE_MODELS)
-        from posebridge.inference.face import BlendshapeModel
-        from posebridge.inference.face_geometry import FaceGeometry
-        from posebridge.inference.runtime import make_session
-        canonical = FaceGeometry.from_file(models.face_geometry_path()).canonical
-    except models.ModelsUnavailable as exc:   # a clear failure: CI installs the models
-        pytest.fail(f"{exc} (CI: ./dev.sh test runs `posebridge models install` first)")
-    bm = BlendshapeModel(make_session(paths["face_blendshapes"]))
+    canonical, bm = fs.face_kit()
     faces = []
     for e in (fs.Expression(), fs.Expression(jaw=JAW)):
         img, m = fs.project(fs.face_points(canonical, e), fs.head_rotation(0, 0, 0), (0, 0, -45), W, H)
