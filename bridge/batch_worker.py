@@ -19,9 +19,10 @@ import numpy as np
 
 from posebridge.errors import UserError
 
-#: Temporary names the writers use beside an output until it is complete (bridge/convert.py
-#: atomic_path, protocols/files.py atomic_path); what an interrupted worker may leave.
-TEMP_PATTERNS = (".{name}.partial-*", ".{name}.tmp*")
+#: Temporary names the writers use beside an output until it is complete (protocols/files.py
+#: atomic_path), and the ``.partial-PID`` name that convert's own writer used before: what an interrupted
+#: worker may leave.
+TEMP_PATTERNS = (".{name}.tmp*", ".{name}.partial-*")
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import os
 import signal
 import sys
 import threading
@@ -35,6 +34,7 @@ from posebridge.core.landmarks import LandmarkFrame
 from posebridge.core.pose import Pose
 from posebridge.core.skeleton import Skeleton
 from posebridge.core.solver import SMOOTHING_MODES, Solver, SolverConfig
+from posebridge.protocols.files import atomic_path
 from posebridge.protocols.landmarks_file import (LandmarkArrays, LandmarkHeader, LandmarkJournal, ReadReport,
                                       load_landmark_arrays)
 from posebridge.protocols.pose_file import PoseHeader, PoseJournal, read_pose_file, write_pose_file
@@ -185,20 +185,6 @@ class EstimatorCache:
         for est in self._built.values():
             est.close()
         self._built.clear()
-
-
-@contextlib.contextmanager
-def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
-    """A temporary name beside ``path`` to write to; it becomes ``path`` (one rename, atomic on
-    one filesystem) when the block completes, and is removed if the block raises or is
-    interrupted — ``path`` then keeps what it held."""
-    p = Path(path)
-    tmp = p.with_name(f".{p.name}.partial-{os.getpid()}")
-    try:
-        yield tmp
-        os.replace(tmp, p)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def write_poses(path: str, poses: list[Pose], skel: Skeleton, avatar, header: PoseHeader,

@@ -285,7 +285,7 @@ def test_overwrite_replaces_the_file(files):
     assert p.returncode == 0, p.stderr
     _, frames = read_landmark_file(files / "existing.landmarks.jsonl")
     assert frames[0].t == SAMPLE[0].t and len(frames) < 65
-    assert not [p.name for p in files.iterdir() if "partial" in p.name]
+    assert not [p.name for p in files.iterdir() if p.name.startswith(".")]   # no temporary file left
 
 
 def test_append_continues_a_runs_journals(files):

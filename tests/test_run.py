@@ -267,7 +267,7 @@ def test_sigterm_finalizes_every_recording_and_exits_0(tmp_path):
     assert "VRMC_vrm_animation" in glb.json["extensions"]
     times = glb.json["accessors"][anim["samplers"][0]["input"]]
     assert times["count"] == len(poses) and times["max"][0] == pytest.approx(poses[-1].t, abs=1e-3)
-    assert not list(tmp_path.glob(".*partial*"))
+    assert not list(tmp_path.glob(".*.tmp*"))     # no temporary output left (protocols/files.atomic_path)
     baked = read_glb(tmp_path / "w.vrm")
     assert "VRMC_vrm" in baked.json["extensions"] and baked.json["animations"]
     # The Khronos validator (npm gltf-validator), when installed: 0 errors in both.
