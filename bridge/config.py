@@ -28,6 +28,7 @@ A setting is added in one place: a :class:`RunSettings` field declared with :fun
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import tomllib
 import types
@@ -57,7 +58,9 @@ class Setting:
     a ``store_false`` flag); its value's type is the field's. ``metavar``, ``choices``: argparse's.
     ``toml``: the value types a config file may give, when not those of the field's type.
     ``key``: whether a config file may set it. ``path``: a path (or list of paths), taken relative
-    to the config file's folder (a ``camera:N`` is not a path).
+    to the config file's folder (a ``camera:N`` is not a path). ``check``: the value's own rule,
+    run on the merged value (flag, file or default) by :func:`resolve`: the one line that refuses
+    it, or None when it is fine.
     """
 
     help: str
@@ -66,6 +69,7 @@ class Setting:
     toml: tuple[type, ...] | None = None
     key: bool = True
     path: bool = False
+    check: typing.Callable[[typing.Any], str | None] | None = None
 
 
 def setting(default, help: str, **spelling) -> typing.Any:
@@ -75,6 +79,29 @@ def setting(default, help: str, **spelling) -> typing.Any:
     if isinstance(default, list):
         return field(default_factory=lambda: list(default), metadata=meta)
     return field(default=default, metadata=meta)
+
+
+#: ``--speed`` bounds: replay timing divides by it (1e-300 would overflow the clock arithmetic).
+MIN_SPEED, MAX_SPEED = 1e-3, 1e3
+
+
+def _check_speed(v: float) -> str | None:
+    if not v > 0:
+        return f"--speed must be > 0, not {v:g}"
+    if not MIN_SPEED <= v <= MAX_SPEED:
+        return f"--speed {v:g}: choose from {MIN_SPEED:g} to {MAX_SPEED:g}"
+    return None
+
+
+def _positive(flag: str) -> typing.Callable[[float | None], str | None]:
+    """The check of an optional number that must be > 0 when given (``--fps``, ``--duration``)."""
+    return lambda v: None if v is None or v > 0 else f"{flag} must be > 0, not {v:g}"
+
+
+def _check_log_interval(v: float) -> str | None:
+    if math.isfinite(v) and v >= 0:
+        return None
+    return f"--log-interval must be 0 (off) or a number of seconds > 0, not {v:g}"
 
 
 #: ``--provider`` names (bridge.inference.runtime.PROVIDERS, written out here so that ``--help``
@@ -130,11 +157,12 @@ class RunSettings:
         False, "hips stay at the avatar's rest x, z and the camera's tilt is not taken out (the solve before "
                "root motion)")
     loop: bool = setting(False, "restart a video or landmark file at its end")
-    speed: float = setting(1.0, "replay speed of files (default {default})", metavar="X")
-    fps: float | None = setting(None, "camera/image rate, or the timing of a JSON landmark array")
+    speed: float = setting(1.0, "replay speed of files (default {default})", metavar="X", check=_check_speed)
+    fps: float | None = setting(None, "camera/image rate, or the timing of a JSON landmark array",
+                                check=_positive("--fps"))
     config: str | None = setting(None, "settings file mirroring these flags (flags override it)",
                                  metavar="FILE.toml", key=False)
-    duration: float | None = setting(None, "stop after S seconds", metavar="S")
+    duration: float | None = setting(None, "stop after S seconds", metavar="S", check=_positive("--duration"))
     allow_remote: bool = setting(False, "allow a non-loopback --ws address (needs --token)")
     token: str | None = setting(None, "token WebSocket clients must give as ?token=…")
     allow_origin: list[str] = setting(
@@ -158,7 +186,7 @@ class RunSettings:
               "(host 127.0.0.1 unless given; 0.0.0.0 for other machines) and merge them into the stream: theirs "
               "win for what they send (default off)", metavar="[HOST:]PORT", toml=(str, int))
     log_interval: float = setting(5.0, "seconds between telemetry log lines (default {default:g}, 0 = off)",
-                                  metavar="S")
+                                  metavar="S", check=_check_log_interval)
 
 
 #: The settings of the avatar in the world, which ``convert`` has too.
@@ -331,4 +359,8 @@ def resolve(args: argparse.Namespace) -> RunSettings:
         s.config = cfg_path
     flags = {name: getattr(args, name, None) for name in TABLE if name != "config"}
     _apply(s, {k: v for k, v in flags.items() if v is not None}, None)
+    for name, spec in TABLE.items():
+        problem = spec.spelling.check(getattr(s, name)) if spec.spelling.check else None
+        if problem:
+            raise ConfigError(problem)
     return s

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import logging
-import math
 import signal
 import sys
 import threading
@@ -61,9 +60,6 @@ def _setup_logging() -> None:
         logger.addHandler(h)
     logger.setLevel(logging.INFO)
 
-
-#: ``--speed`` bounds: replay timing divides by it (1e-300 would overflow the clock arithmetic).
-MIN_SPEED, MAX_SPEED = 1e-3, 1e3
 
 #: An explicit ``--source camera:N`` that has not delivered a frame this long ends the run.
 CAMERA_GIVE_UP_S = 5.0
@@ -242,17 +238,7 @@ def _load_bake_avatar(s: cfgmod.RunSettings, avatar):
 
 def run_main(args: argparse.Namespace) -> int:
     _setup_logging()
-    s = cfgmod.resolve(args)
-    if not s.speed > 0:
-        raise UserError(f"--speed must be > 0, not {s.speed:g}")
-    if not MIN_SPEED <= s.speed <= MAX_SPEED:
-        raise UserError(f"--speed {s.speed:g}: choose from {MIN_SPEED:g} to {MAX_SPEED:g}")
-    if not (math.isfinite(s.log_interval) and s.log_interval >= 0):
-        raise UserError(f"--log-interval must be 0 (off) or a number of seconds > 0, not {s.log_interval:g}")
-    if s.fps is not None and not s.fps > 0:
-        raise UserError(f"--fps must be > 0, not {s.fps:g}")
-    if s.duration is not None and not s.duration > 0:
-        raise UserError(f"--duration must be > 0, not {s.duration:g}")
+    s = cfgmod.resolve(args)    # each setting's own checks (--speed, --fps, …) are the table's
     if s.overwrite and s.append:
         raise UserError("--overwrite replaces and --append adds to: give one of them")
     for rec in s.record:

@@ -110,3 +110,35 @@ def test_convert_takes_the_shared_settings_with_the_tables_defaults():
     assert math.isclose(p.parse_args(["i", "-o", "o.vrma", "--camera-fov", "75"]).camera_fov, 75.0)
     helps = {a.dest: a.help for a in p._actions}
     assert helps["camera_fov"] == _actions()["camera_fov"].help     # one text for both commands
+
+
+#: Each value rule of the table, as CONTRACT.md's command line states it: (setting, refused values,
+#: accepted values). The refusal names the flag, from a flag and from a config file alike.
+VALUE_RULES = [
+    ("speed", [0, -1, 1e-4, 2000.0, math.nan], [1e-3, 1.0, 1e3]),
+    ("fps", [0, -5.0], [0.5, 30.0]),
+    ("duration", [0, -1.0], [0.1, 3600.0]),
+    ("log_interval", [-1.0, math.inf, math.nan], [0.0, 5.0]),
+]
+
+
+def _toml_number(v: float) -> str:
+    return {math.inf: "inf", -math.inf: "-inf"}.get(v, "nan" if math.isnan(v) else repr(float(v)))
+
+
+@pytest.mark.parametrize("name,bad,good", VALUE_RULES, ids=[r[0] for r in VALUE_RULES])
+def test_the_tables_value_rules_hold_for_flags_and_files(tmp_path, name, bad, good):
+    """Every setting with a value rule (and only those in VALUE_RULES) is checked once the layers
+    are merged: a bad value is one line naming the flag, whether a flag or the file gave it."""
+    flag = "--" + name.replace("_", "-")
+    cfg = tmp_path / "c.toml"
+    for v in bad:
+        cfg.write_text(f"{name.replace('_', '-')} = {_toml_number(v)}\n")
+        for argv in ([flag, str(v)], ["--config", str(cfg)]):
+            with pytest.raises(UserError) as e:
+                cfgmod.resolve(_parser().parse_args(argv))
+            assert str(e.value).startswith(flag) and "\n" not in str(e.value), (argv, str(e.value))
+    for v in good:
+        assert getattr(cfgmod.resolve(_parser().parse_args([flag, str(v)])), name) == v
+    checked = {n for n, e in cfgmod.TABLE.items() if e.spelling.check}
+    assert checked == {r[0] for r in VALUE_RULES}
