@@ -1,10 +1,10 @@
 """One-off report (not a test): the face graph against MediaPipe's FaceLandmarker, and each face model's cost.
 
-    .venv/bin/python tests/face_report.py [--shared] [--runs N]
+    .venv/bin/python tests/face_report.py [--data DATA] [--runs N]
 
 Fidelity on the committed goldens (tests/fixtures/golden/holistic/*.face_landmarker.jsonl);
-``--shared`` adds ../shared/data/golden/holistic's pose_squats goldens (the face_landmarker
-pipeline, made by the lead's scratch run) on ../shared's footage. Cost: median milliseconds per call of
+``--data DATA`` adds DATA/golden/holistic's pose_squats goldens (the face_landmarker pipeline,
+made in a scratch MediaPipe run) on DATA/footage/pose_squats.mp4 (the project's shared data). Cost: median milliseconds per call of
 each face model on onnxruntime (what ``process`` adds per frame: the detector only on frames without a
 tracked face in VIDEO mode), with 1 thread and with onnxruntime's default, and the whole
 ``process`` call per frame in IMAGE and VIDEO mode. The machine is shared: read medians, not minima.
@@ -32,7 +32,6 @@ from posebridge.inference.runtime import make_session  # noqa: E402
 HERE = Path(__file__).parent
 G = HERE / "fixtures" / "golden" / "holistic"
 F = HERE / "fixtures" / "footage"
-SHARED = HERE.resolve().parents[1] / "shared" / "data"
 
 
 def landmarker(mode: str, threads: int | None = None) -> face_mod.FaceLandmarker:
@@ -54,7 +53,7 @@ def timed(fn, runs: int) -> float:
 
 def main() -> int:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--shared", action="store_true")
+    ap.add_argument("--data", type=Path, help="the data folder holding golden/holistic/ and footage/")
     ap.add_argument("--runs", type=int, default=200)
     args = ap.parse_args()
     cases = [("business-person", F / "business-person.png", "image"), ("grace_hopper", F / "grace_hopper.jpg", "image"), ("face_pan", F / "face_pan.mp4", "image"),
@@ -65,11 +64,11 @@ def main() -> int:
     for stem, media, mode in cases:
         s = compare(landmarker(mode), G / f"{stem}.{mode}.face_landmarker.jsonl", media).summary()
         print(f"{stem} {mode}: " + json.dumps({k: (round(v, 5) if isinstance(v, float) else v) for k, v in s.items()}))
-    if args.shared:
+    if args.data:
         for mode in ("image", "video"):
-            s = compare(landmarker(mode), SHARED / "golden" / "holistic" / f"pose_squats.{mode}.holistic.jsonl",
-                        SHARED / "footage" / "pose_squats.mp4").summary()
-            print(f"shared pose_squats {mode}: faces ours {s['faces_ours']}, MediaPipe {s['faces_theirs']}, "
+            s = compare(landmarker(mode), args.data / "golden" / "holistic" / f"pose_squats.{mode}.holistic.jsonl",
+                        args.data / "footage" / "pose_squats.mp4").summary()
+            print(f"data pose_squats {mode}: faces ours {s['faces_ours']}, MediaPipe {s['faces_theirs']}, "
                   f"agree {s['agree']}/{s['frames']}")
 
     img = cv2.imread(str(F / "business-person.png"))

@@ -1,7 +1,8 @@
 """Prints our palm-detection hand path against Tasks HandLandmarker on the whole shared footage, per clip
-and mode, and what palm detection costs per frame. Reads ../shared/data, so it is a report, not a test.
+and mode, and what palm detection costs per frame. It reads a data folder outside the repository
+(footage/, holistic/ and golden/holistic/: the project's shared data), so it is a report, not a test.
 
-    .venv/bin/python tests/palm_report.py [--threads N]
+    .venv/bin/python tests/palm_report.py DATA [--threads N]
 """
 from __future__ import annotations
 
@@ -16,14 +17,13 @@ from posebridge.inference import models, palm
 from posebridge.inference.hand_landmarker import HandLandmarkModel
 from posebridge.inference.runtime import make_session
 
-SHARED = Path(__file__).resolve().parents[2] / "shared" / "data"
-GOLDEN = SHARED / "golden" / "holistic"
+#: Each clip's file, relative to DATA.
 MEDIA = {
-    "thumb_up": SHARED / "holistic" / "thumb_up.jpg",
-    "hands": SHARED / "holistic" / "hands.jpg",
-    "test_image": SHARED / "footage" / "test_image.jpg",
-    "asl_hand.25fps": SHARED / "holistic" / "asl_hand.25fps.mp4",
-    "pose_squats": SHARED / "footage" / "pose_squats.mp4",
+    "thumb_up": "holistic/thumb_up.jpg",
+    "hands": "holistic/hands.jpg",
+    "test_image": "footage/test_image.jpg",
+    "asl_hand.25fps": "holistic/asl_hand.25fps.mp4",
+    "pose_squats": "footage/pose_squats.mp4",
 }
 
 
@@ -48,14 +48,16 @@ def palm_cost(session, media: Path, limit: int = 200) -> tuple[float, float]:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("data", type=Path, help="the folder holding footage/, holistic/ and golden/holistic/")
     ap.add_argument("--threads", type=int, default=None, help="onnxruntime intra-op threads")
     args = ap.parse_args()
+    media_of = {clip: args.data / rel for clip, rel in MEDIA.items()}
     paths = models.ensure_models(keys=["palm_detection_full", "hand_landmark_full"])
     ps = make_session(paths["palm_detection_full"], threads=args.threads)
     hm = HandLandmarkModel(make_session(paths["hand_landmark_full"], threads=args.threads))
-    for clip, media in MEDIA.items():
+    for clip, media in media_of.items():
         for mode in ("image", "video"):
-            golden = GOLDEN / f"{clip}.{mode}.holistic.jsonl"
+            golden = args.data / "golden" / "holistic" / f"{clip}.{mode}.holistic.jsonl"
             if not golden.exists():
                 continue
             s = compare(palm.PalmHandLandmarker(ps, hm, mode=mode), media, golden)
@@ -64,7 +66,7 @@ def main() -> None:
             extra = f"  (Tasks when the golden was made: {mp:.1f} ms/frame)" if mp else ""
             print(f"{clip:15s} {mode:5s} {s.line()}{extra}", flush=True)
     for clip in ("asl_hand.25fps", "pose_squats"):
-        whole, model = palm_cost(ps, MEDIA[clip])
+        whole, model = palm_cost(ps, media_of[clip])
         print(f"palm detection on {clip}: {whole:.2f} ms/frame (model alone {model:.2f} ms)")
 
 
