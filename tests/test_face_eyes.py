@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import json
 import math
-import socket
-import time
 
 import numpy as np
 import pytest
@@ -31,9 +29,8 @@ from posebridge.protocols.vmc import MAX_DATAGRAM
 from posebridge.protocols.vrm import load_avatar
 from posebridge.protocols.vrm_bake import write_baked_vrm
 from posebridge.solving import FacePoses, apply_face, look_at_eyes
-from posebridge.vmc_sender import VmcSender
 from test_face_expressions import W, H, _face, kit  # noqa: F401  (kit: a fixture)
-from test_vmc import _drain, _frames, oscdump  # noqa: F401  (oscdump: a fixture)
+from test_vmc import _frames, oscdump, send_and_capture  # noqa: F401  (oscdump: a fixture)
 
 #: Asymmetric VRM 1.0 range maps (inputMaxValue °, outputScale °) the robot avatar is given here.
 MAPS = {"rangeMapHorizontalInner": (20.0, 8.0), "rangeMapHorizontalOuter": (60.0, 14.0),
@@ -134,23 +131,9 @@ def gaze_poses(kit, avatar, gazes, mirror: bool = False, hold_s: float = 3.0) ->
     return out
 
 
-def _send(poses, avatar, *targets) -> list[bytes]:
-    """Send ``poses`` through a real VmcSender to ``targets`` and a raw socket; its datagrams."""
-    raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    raw.bind(("127.0.0.1", 0))
-    sender = VmcSender([*targets, raw.getsockname()], avatar.skeleton, eyes=look_at_eyes(avatar))
-    datagrams = []
-    try:
-        for p in poses:
-            sender.send(p)
-            time.sleep(0.004)
-            datagrams += _drain(raw)
-        time.sleep(0.05)
-        datagrams += _drain(raw)
-    finally:
-        sender.close()
-        raw.close()
-    return datagrams
+def _send(poses, avatar, oscdump=None) -> tuple[list[bytes], list]:
+    """``poses`` through a real VmcSender given the avatar's eye bones (test_vmc.send_and_capture)."""
+    return send_and_capture(poses, avatar.skeleton, oscdump, eyes=look_at_eyes(avatar))
 
 
 def _bones_by_frame(datagrams) -> list[dict[str, np.ndarray]]:
@@ -164,9 +147,9 @@ def test_vmc_sends_eye_bones_turned_by_the_gaze_through_the_range_maps(kit, oscd
     avatar = load_avatar(robot(tmp_path / "robot.vrm"))
     poses = gaze_poses(kit, avatar, GAZES, mirror)
     lost = [_rest_pose(avatar.skeleton, (len(poses) + k) / FPS) for k in range(2)]   # the face lost
-    datagrams = _send(poses + lost, avatar, ("127.0.0.1", oscdump.port))
+    datagrams, msgs = _send(poses + lost, avatar, oscdump)
     assert datagrams and max(map(len, datagrams)) <= MAX_DATAGRAM
-    dumped = _frames(oscdump.messages(expect_t=len(poses) + 2))
+    dumped = _frames(msgs)
     assert len(dumped) == len(poses) + 2
     gl = read_glb(avatar.path).json
     hb = gl["extensions"]["VRMC_vrm"]["humanoid"]["humanBones"]
@@ -198,7 +181,7 @@ def test_an_expression_lookat_or_an_avatar_without_eye_bones_sends_no_eye_bones(
     assert look_at_eyes(expr) == {}
     poses = gaze_poses(kit, expr, [(20.0, 0.0)], hold_s=2.0)
     assert poses[0].eyes is None and poses[0].look_at is not None
-    frames = [(m.address, m.params) for d in _send(poses, expr) for m in OscBundle(d)]
+    frames = [(m.address, m.params) for d in _send(poses, expr)[0] for m in OscBundle(d)]
     assert not [a for addr, a in frames if addr == "/VMC/Ext/Bone/Pos" and a[0] in ("LeftEye", "RightEye")]
     # The gaze goes out as the lookLeft expression instead, by the outer map (VRM 0.x name LookLeft).
     blend = {a[0]: a[1] for addr, a in frames if addr == "/VMC/Ext/Blend/Val"}
@@ -209,7 +192,7 @@ def test_an_expression_lookat_or_an_avatar_without_eye_bones_sends_no_eye_bones(
     assert plain.expressions.look_at.type == "bone" and look_at_eyes(plain) == {}
     poses = gaze_poses(kit, plain, [(20.0, 0.0)], hold_s=1.0)
     assert set(poses[0].eyes) == {"leftEye", "rightEye"}
-    sent = {m.params[0] for d in _send(poses, plain) for m in OscBundle(d) if m.address == "/VMC/Ext/Bone/Pos"}
+    sent = {m.params[0] for d in _send(poses, plain)[0] for m in OscBundle(d) if m.address == "/VMC/Ext/Bone/Pos"}
     assert sent and not sent & {"LeftEye", "RightEye"}
 
 

@@ -7,8 +7,6 @@ preset → VRM 0.x BlendShapePreset (UniVRM's enum spelling) for the default ``v
 """
 from __future__ import annotations
 
-import socket
-import time
 
 import numpy as np
 import pytest
@@ -18,8 +16,7 @@ from posebridge.core.bones import NAMES
 from posebridge.core.pose import Pose
 from posebridge.core.skeleton import default_skeleton
 from posebridge.protocols.vmc import MAX_DATAGRAM, PROFILES, VmcEncoder, get_profile
-from posebridge.vmc_sender import VmcSender
-from test_vmc import _drain, _frames, _random_poses, oscdump  # noqa: F401  (oscdump: a fixture)
+from test_vmc import _frames, _random_poses, oscdump, send_and_capture  # noqa: F401  (oscdump: a fixture)
 
 #: VRM 1.0 preset → VRM 0.x preset, from the two specs (VRMC_vrm-1.0 expressions.md's migration
 #: table; VRM 0.x's BlendShapePreset). ``surprised`` is new in 1.0 and keeps its name.
@@ -70,21 +67,8 @@ def _expected(pose: Pose, blend_names: str) -> dict[str, float]:
 @pytest.mark.parametrize("blend_names", ["vrm0", "vrm1", "arkit"])
 def test_oscdump_gets_every_expression_named_by_the_profile_then_one_apply_per_frame(oscdump, blend_names):
     poses = _face_poses(30)
-    raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    raw.bind(("127.0.0.1", 0))
-    sender = VmcSender([("127.0.0.1", oscdump.port), raw.getsockname()], SKEL,
-                       get_profile("default", blend_names))
-    datagrams = []
-    try:
-        for p in poses:
-            sender.send(p)
-            time.sleep(0.006)
-            datagrams += _drain(raw)
-        msgs = oscdump.messages(expect_t=len(poses))
-        datagrams += _drain(raw)
-    finally:
-        sender.close()
-        raw.close()
+    datagrams, msgs = send_and_capture(poses, SKEL, oscdump, gap=0.006,
+                                       profile=get_profile("default", blend_names))
     assert datagrams and max(map(len, datagrams)) <= MAX_DATAGRAM
     frames = _frames(msgs)
     assert len(frames) == len(poses), f"oscdump saw {len(frames)} of {len(poses)} frames"

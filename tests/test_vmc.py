@@ -84,6 +84,32 @@ def _drain(sock: socket.socket) -> list[bytes]:
     return out
 
 
+def send_and_capture(poses, skeleton, oscdump=None, gap: float = 0.004, **sender_kw) -> tuple[list[bytes], list]:
+    """Send ``poses`` through a real VmcSender (``sender_kw``: its profile, eyes) to ``oscdump`` (when
+    given) and to a raw socket, ``gap`` seconds apart (oscdump prints every message: give it time
+    rather than drop). Returns the raw socket's datagrams (sizes, bundle framing) and oscdump's
+    messages for all the frames ([] without it)."""
+    raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    raw.bind(("127.0.0.1", 0))
+    targets = ([("127.0.0.1", oscdump.port)] if oscdump is not None else []) + [raw.getsockname()]
+    sender = VmcSender(targets, skeleton, **sender_kw)
+    datagrams, msgs = [], []
+    try:
+        for p in poses:
+            sender.send(p)
+            time.sleep(gap)
+            datagrams += _drain(raw)
+        if oscdump is not None:
+            msgs = oscdump.messages(expect_t=len(poses))
+        else:
+            time.sleep(0.05)
+        datagrams += _drain(raw)
+    finally:
+        sender.close()
+        raw.close()
+    return datagrams, msgs
+
+
 def _random_poses(skel, n: int, seed: int = 7) -> list[Pose]:
     """Poses with every solved bone turned by up to ~90° about a random axis, hips moving."""
     rng = np.random.default_rng(seed)
@@ -183,20 +209,7 @@ def test_oscdump_receives_every_bone_of_every_frame_within_0_1_degree(oscdump):
     _, lm = read_landmark_file(LANDMARKS)
     poses = solve_batch(lm[:20], skel) + _random_poses(skel, 60)
     # A second target, a raw socket, sees the datagrams themselves (sizes, bundle framing).
-    raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    raw.bind(("127.0.0.1", 0))
-    sender = VmcSender([("127.0.0.1", oscdump.port), raw.getsockname()], skel)
-    datagrams = []
-    try:
-        for p in poses:
-            sender.send(p)
-            time.sleep(0.004)  # oscdump prints every message; give it time rather than drop
-            datagrams += _drain(raw)
-        msgs = oscdump.messages(expect_t=len(poses))
-        datagrams += _drain(raw)
-    finally:
-        sender.close()
-        raw.close()
+    datagrams, msgs = send_and_capture(poses, skel, oscdump)
 
     frames = _frames(msgs)
     assert len(frames) == len(poses), f"oscdump saw {len(frames)} of {len(poses)} frames"
@@ -250,20 +263,7 @@ def test_oscdump_receives_the_30_finger_bones_with_unity_names_in_bundles_of_at_
     skel = load_avatar(avatar).skeleton
     assert set(UNITY_FINGERS) <= set(skel.names), "the avatar's skeleton carries its 30 finger bones"
     poses = _random_poses(skel, 40, seed=15)
-    raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    raw.bind(("127.0.0.1", 0))
-    sender = VmcSender([("127.0.0.1", oscdump.port), raw.getsockname()], skel)
-    datagrams = []
-    try:
-        for p in poses:
-            sender.send(p)
-            time.sleep(0.006)
-            datagrams += _drain(raw)
-        msgs = oscdump.messages(expect_t=len(poses))
-        datagrams += _drain(raw)
-    finally:
-        sender.close()
-        raw.close()
+    datagrams, msgs = send_and_capture(poses, skel, oscdump, gap=0.006)
     assert datagrams and all(len(d) <= MAX_DATAGRAM for d in datagrams), max(map(len, datagrams))
     assert all(d.startswith(b"#bundle\x00") for d in datagrams)
     frames = _frames(msgs)
