@@ -140,11 +140,14 @@ def main(argv: list[str]) -> int:
         hand_frames = [LandmarkFrame(float(t[i]), rows[i], left_hand=hand(i, 0), right_hand=hand(i, 1))
                        for i in range(n_live)]
 
-        def hand_items():
-            s = Solver(skel, SolverConfig())
-            return [lambda f=f: s.solve(f) for f in hand_frames]
+        def live_items(frames):
+            """One fresh live Solver's step over ``frames``, a call per frame."""
+            def items():
+                s = Solver(skel, SolverConfig())
+                return [lambda f=f: s.solve(f) for f in frames]
+            return items
 
-        hands_us = _per_frame_us(hand_items, 3)
+        hands_us = _per_frame_us(live_items(hand_frames), 3)
         print(f"smoothing live, hands  : live {hands_us:5.1f} µs/frame with both hands tracked "
               f"(target ≤ 20: {verdict(hands_us <= 20)})")
         # …and the face: FaceLandmarker's matrix for the true head (its rotation turns the head).
@@ -158,11 +161,7 @@ def main(argv: list[str]) -> int:
                                      face=FaceLandmarks(np.zeros((478, 3)), None, mats[i]))
                        for i, f in enumerate(hand_frames)]
 
-        def face_items():
-            s = Solver(skel, SolverConfig())
-            return [lambda f=f: s.solve(f) for f in face_frames]
-
-        face_us = _per_frame_us(face_items, 3)
+        face_us = _per_frame_us(live_items(face_frames), 3)
         print(f"smoothing live, +face  : live {face_us:5.1f} µs/frame with both hands and the face tracked "
               f"(target ≤ 20: {verdict(face_us <= 20)})")
     for label, cfg in (("smoothing live", SolverConfig()), ("smoothing live, lag 2", SolverConfig(smoothing_lag=2)),
