@@ -232,15 +232,18 @@ def test_compiled_crop_maps_are_the_numpy_reference():
 
 
 def test_model_input_tensor_is_the_reference_expression_bit_for_bit():
-    """roi.rgb_tensor (the hand, recrop and palm inputs) equals the plain numpy form exactly."""
+    """roi.rgb_tensor (every model's image input: [0, 1], and the detectors' [−1, 1]) equals the plain
+    numpy form each model input was made with before exactly."""
     from posebridge.inference import roi
     rng = np.random.default_rng(7)
-    for size in (192, 224, 256, 33):
+    for size in (128, 192, 224, 256, 33):
         img = rng.integers(0, 256, (size, size + 1, 3), dtype=np.uint8)
         img[0, :3] = [[0, 0, 0], [255, 255, 255], [1, 128, 254]]
-        ref = (img[:, :, ::-1].astype(np.float32) * np.float32(1.0 / 255.0))[None]
-        got = roi.rgb_tensor(img)
-        assert got.dtype == np.float32 and got.shape == ref.shape and got.tobytes() == ref.tobytes()
+        rgb = img[:, :, ::-1].astype(np.float32)
+        for got, ref in ((roi.rgb_tensor(img), (rgb * np.float32(1.0 / 255.0))[None]),
+                         (roi.rgb_tensor(img, scale=2.0 / 255.0, offset=1.0),
+                          (rgb * np.float32(2.0 / 255.0) - np.float32(1.0))[None])):
+            assert got.dtype == np.float32 and got.shape == ref.shape and got.tobytes() == ref.tobytes()
 
 
 def test_degenerate_pose_points_make_no_region_and_no_error(image_estimator):

@@ -131,9 +131,8 @@ class PoseDetector:
         """Letterboxed 1×224×224×3 RGB input in [−1, 1] (zero = black border) and its padding fractions."""
         h, w = image_bgr.shape[:2]
         roi, pad = roi_mod.pad_roi(roi_mod.to_pixels(roi_mod.FULL_IMAGE, w, h), INPUT_SIZE, INPUT_SIZE)
-        img = roi_mod.crop(image_bgr, roi, INPUT_SIZE, INPUT_SIZE, cv2.BORDER_CONSTANT)[:, :, ::-1]
-        x = img.astype(np.float32) * np.float32(2.0 / 255.0) - np.float32(1.0)
-        return x[None], pad
+        img = roi_mod.crop(image_bgr, roi, INPUT_SIZE, INPUT_SIZE, cv2.BORDER_CONSTANT)
+        return roi_mod.rgb_tensor(img, scale=2.0 / 255.0, offset=1.0), pad
 
     def detect(self, image_bgr: np.ndarray) -> Detection | None:
         """The best person in a BGR frame, or None."""

@@ -84,8 +84,7 @@ class PoseLandmarker:
         """The 1×256×256×3 RGB crop in [0, 1] (replicated border) and its letterbox padding."""
         h, w = image_bgr.shape[:2]
         roi, pad = roi_mod.pad_roi(roi_mod.to_pixels(rect, w, h), INPUT_SIZE, INPUT_SIZE)
-        img = roi_mod.crop(image_bgr, roi, INPUT_SIZE, INPUT_SIZE, cv2.BORDER_REPLICATE)[:, :, ::-1]
-        return (img.astype(np.float32) * np.float32(1.0 / 255.0))[None], pad
+        return roi_mod.rgb_tensor(roi_mod.crop(image_bgr, roi, INPUT_SIZE, INPUT_SIZE, cv2.BORDER_REPLICATE)), pad
 
     def run(self, image_bgr: np.ndarray, rect: Rect) -> LandmarkResult:
         """Landmarks of the person in ``rect`` of a BGR frame."""

@@ -224,14 +224,17 @@ def crop(image: np.ndarray, roi: PixelRoi, out_w: int, out_h: int, border: int) 
     return cv2.remap(image, xy, frac, cv2.INTER_LINEAR, borderMode=border, borderValue=(0, 0, 0, 0))
 
 
-def rgb_tensor(crop_bgr: np.ndarray) -> np.ndarray:
-    """A model input from a :func:`crop`: 1×H×W×3 float32 RGB in [0, 1] (``u8 · float32(1/255)``).
+def rgb_tensor(crop_bgr: np.ndarray, scale: float = 1.0 / 255.0, offset: float = 0.0) -> np.ndarray:
+    """A model input from a :func:`crop`: 1×H×W×3 float32 RGB, ``u8 · float32(scale) − float32(offset)``
+    (the defaults give [0, 1]; the detectors' [−1, 1] is ``scale=2/255, offset=1``).
 
-    Bit-identical to ``(crop[:, :, ::-1].astype(np.float32) * np.float32(1 / 255))[None]`` (tested) and
-    ~10× faster (0.04 vs 0.47 ms a 224×224 crop here): OpenCV's channel swap, then one in-place scale,
-    instead of a strided read and two temporaries."""
+    Bit-identical to ``(crop[:, :, ::-1].astype(np.float32) * np.float32(scale) - np.float32(offset))[None]``
+    (tested) and ~10× faster (0.04 vs 0.47 ms a 224×224 crop here): OpenCV's channel swap, then in-place
+    float32 steps, instead of a strided read and two temporaries."""
     x = cv2.cvtColor(crop_bgr, cv2.COLOR_BGR2RGB).astype(np.float32)
-    x *= np.float32(1.0 / 255.0)
+    x *= np.float32(scale)
+    if offset:
+        x -= np.float32(offset)
     return x[None]
 
 
