@@ -171,7 +171,9 @@ class RunSettings:
     provider: str | None = setting(   # None: cpu
         None, f"onnxruntime execution provider for inference: {PROVIDER_CHOICES} (those the installed "
               "onnxruntime has; default cpu)", metavar="NAME")
-    threads: int | None = setting(None, "inference threads")
+    threads: int | None = setting(None, "onnxruntime threads per model, the models one after the other "
+                                        "(default: all cores, and on 2+ cores the hands and face models two at "
+                                        "a time on half the cores each)")
     mode: str | None = setting(   # None: video
         None, "inference mode: video (tracked, default) or image (every frame on its own)",
         choices=("video", "image"))

@@ -249,7 +249,7 @@ def main(argv: list[str]) -> int:
                     help="only the inference run without hand tracking (default: with hands, then without)")
     ap.add_argument("--threads", type=int, default=None, metavar="N",
                     help="intra-op threads per onnxruntime session, as `run --threads` (default: the estimator's "
-                         "choice: on 2+ cores the two hands run at once, one core each)")
+                         "choice: all cores, and on 2+ cores the hands and face two at a time on half the cores each)")
     ap.add_argument("--face", action="store_true",
                     help="track the face too in the run with hands, as `run` does by default (default: body and "
                          "hands only, the targets' case)")

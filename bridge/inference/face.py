@@ -107,8 +107,8 @@ class FaceDetector:
         h, w = image_bgr.shape[:2]
         roi, pad = roi_mod.pad_roi(roi_mod.to_pixels(region or roi_mod.FULL_IMAGE, w, h), DETECTOR_SIZE,
                                    DETECTOR_SIZE)
-        img = roi_mod.crop(image_bgr, roi, DETECTOR_SIZE, DETECTOR_SIZE, cv2.BORDER_CONSTANT)[:, :, ::-1]
-        return (img.astype(np.float32) * _F(2.0 / 255.0) - _F(1.0))[None], pad
+        img = roi_mod.crop(image_bgr, roi, DETECTOR_SIZE, DETECTOR_SIZE, cv2.BORDER_CONSTANT)
+        return roi_mod.rgb_tensor(img, scale=2.0 / 255.0, offset=1.0), pad
 
     def detect(self, image_bgr: np.ndarray, region: Rect | None = None) -> list[det_mod.Detection]:
         """Faces in a BGR frame (or in ``region`` of it), best first: box and 6 keypoints normalised
@@ -223,8 +223,7 @@ class FaceLandmarksModel:
         """The 1×256×256×3 RGB crop in [0, 1] and its letterbox padding."""
         h, w = image_bgr.shape[:2]
         roi, pad = roi_mod.pad_roi(roi_mod.to_pixels(rect, w, h), LANDMARKS_SIZE, LANDMARKS_SIZE)
-        img = roi_mod.crop(image_bgr, roi, LANDMARKS_SIZE, LANDMARKS_SIZE, self.border)[:, :, ::-1]
-        return (img.astype(np.float32) * _F(1.0 / 255.0))[None], pad
+        return roi_mod.rgb_tensor(roi_mod.crop(image_bgr, roi, LANDMARKS_SIZE, LANDMARKS_SIZE, self.border)), pad
 
     def run(self, image_bgr: np.ndarray, rect: Rect) -> tuple[np.ndarray, float]:
         """(478 × 3 frame-normalised points, presence probability) on ``rect``, whatever the presence."""
@@ -251,6 +250,19 @@ class BlendshapeModel:
         if out.shape != (BLENDSHAPE_COUNT,):
             raise ValueError(f"blend shape model gave {out.shape}, expected ({BLENDSHAPE_COUNT},)")
         return out
+
+
+@dataclass
+class FaceAhead:
+    """A frame's first face step, computed ahead of :meth:`FaceLandmarker.process` (beside the body,
+    which it does not need): the whole-frame detections where there is no tracked region, and the
+    landmark model's output on the region FaceLandmarker alone would use. ``process`` takes what
+    it would have computed the same way and computes the rest."""
+
+    whole: list | None = None      # the whole-frame detector's faces (None: it did not run)
+    rect: Rect | None = None       # the region the landmark model ran on (None: it did not run)
+    points: np.ndarray | None = None
+    presence: float = 0.0
 
 
 @dataclass
@@ -286,44 +298,93 @@ class FaceLandmarker:
         self.detector_runs = 0
         self.seeded_runs = 0  # detector runs on the pose's face region (after the whole frame found none)
         self._prev: Rect | None = None
+        #: The last tracked region was replaced because it strayed from the pose's face or lost it.
+        self._strayed = False
         self._smoother = ImageLandmarkSmoother(SMOOTH_MIN_CUTOFF, SMOOTH_BETA, SMOOTH_DERIVATE_CUTOFF)
 
     @classmethod
     def from_cache(cls, mode: str = "image", directory: Path | None = None, provider: str = "cpu",
-                   threads: int | None = None, **kw) -> "FaceLandmarker":
-        """Built from the installed models (ModelsUnavailable, one line, when they are not)."""
+                   threads: int | None = None, lane_threads: int | None = None, **kw) -> "FaceLandmarker":
+        """Built from the installed models (ModelsUnavailable, one line, when they are not).
+        ``lane_threads``: also sessions of that many threads for :meth:`prefetch` run beside another
+        model (``runtime.split_session``)."""
         from posebridge.inference import models
-        from posebridge.inference.runtime import make_session
+        from posebridge.inference.runtime import split_session
 
         paths = models.ensure_models(directory, keys=models.FACE_MODELS)
         geometry = FaceGeometry.from_file(models.face_geometry_path(directory))
-        s = {k: make_session(p, provider, threads) for k, p in paths.items()}
+        s = {k: split_session(p, provider, threads, lane_threads if k != "face_blendshapes" else None)
+             for k, p in paths.items()}
         return cls(s["face_detector"], s["face_landmarks_detector"], s["face_blendshapes"], geometry, mode, **kw)
 
     def reset(self) -> None:
         """Forget the tracked face (the next VIDEO frame starts with the detector)."""
         self._prev = None
+        self._strayed = False
         self._smoother.reset()
 
     def _lost(self) -> None:
         self._prev = None
         self._smoother.reset()  # LandmarksSmoothingCalculator resets on a frame without landmarks
 
-    def _detect(self, image_bgr: np.ndarray, pose_image: np.ndarray | None) -> Rect | None:
+    def _detect(self, image_bgr: np.ndarray, pose_image: np.ndarray | None, whole: list | None = None,
+                pose_first: bool = False) -> Rect | None:
+        """The region of a newly detected face, or None. ``whole``: the whole-frame detector's faces
+        when they were found ahead (:class:`FaceAhead`). ``pose_first``: look where the pose puts the
+        face before looking in the whole frame (a tracked face that strayed from the pose: the face
+        is where the pose is, and the whole-frame look is wasted where the face is small)."""
         h, w = image_bgr.shape[:2]
         self.detector_runs += 1
-        dets = self.detector.detect(image_bgr)
-        if not dets and pose_image is not None:
+        region = pose_face_rect(pose_image, w, h) if pose_image is not None else None
+        dets: list = []
+        if pose_first and region is not None and whole is None:
+            self.seeded_runs += 1
+            dets = self.detector.detect(image_bgr, region)
+            region = None   # (not looked at twice)
+        if not dets:
+            dets = self.detector.detect(image_bgr) if whole is None else whole
+        if not dets and region is not None:
             # A face too small for the whole-frame detector (a full body in the frame): look where
             # the pose puts it, as Holistic does, in a region 3× the pose's face points.
-            region = pose_face_rect(pose_image, w, h)
-            if region is not None:
-                self.seeded_runs += 1
-                dets = self.detector.detect(image_bgr, region)
+            self.seeded_runs += 1
+            dets = self.detector.detect(image_bgr, region)
         return detection_rect(dets[0], w, h) if dets else None
 
+    def ahead_useful(self) -> bool:
+        """Whether :meth:`prefetch` is likely to be used: not while the tracked face keeps straying
+        from the pose (fast motion, or a low frame rate), where the region it would read is replaced."""
+        return not self._strayed
+
+    @staticmethod
+    def _check_frame(image_bgr: np.ndarray) -> None:
+        if image_bgr.ndim != 3 or image_bgr.shape[2] != 3 or image_bgr.dtype != np.uint8:
+            raise ValueError(f"expected an H×W×3 uint8 BGR frame, got {image_bgr.dtype} {image_bgr.shape}")
+
+    def prefetch(self, image_bgr: np.ndarray) -> FaceAhead:
+        """This frame's first step without the pose (see :class:`FaceAhead`): the landmark model on
+        the tracked region (VIDEO mode), or the whole-frame detection and the landmark model on its
+        region. Reads the tracking state and changes nothing, so it may run beside the body."""
+        self._check_frame(image_bgr)
+        h, w = image_bgr.shape[:2]
+        whole = None
+        rect = self._prev if self.mode == "video" else None
+        if rect is None:
+            whole = self.detector.detect(image_bgr)
+            rect = detection_rect(whole[0], w, h) if whole else None
+            if rect is not None and not usable(rect):
+                rect = None
+        if rect is None:
+            return FaceAhead(whole)
+        pts, presence = self.landmarks.run(image_bgr, rect)
+        return FaceAhead(whole, rect, pts, presence)
+
+    def _landmarks_on(self, image_bgr: np.ndarray, rect: Rect, ahead: FaceAhead | None):
+        if ahead is not None and ahead.rect is not None and ahead.rect == rect:
+            return ahead.points, ahead.presence
+        return self.landmarks.run(image_bgr, rect)
+
     def process(self, image_bgr: np.ndarray, t: float | None = None,
-                pose_image: np.ndarray | None = None) -> FaceResult:
+                pose_image: np.ndarray | None = None, ahead: FaceAhead | None = None) -> FaceResult:
         """The face in one BGR frame (never mirrored), or a FaceResult with ``face`` None.
 
         ``pose_image``: the body's image landmarks on this frame (``(33, ≥2)`` frame-normalised,
@@ -332,32 +393,36 @@ class FaceLandmarker:
         region that strays from the pose's face (:func:`follows_pose`) or loses the face is replaced
         by a fresh detection on the same frame. Without it, and wherever the whole-frame detector
         finds the face, results are FaceLandmarker's own.
+
+        ``ahead``: this frame's :meth:`prefetch`, made before this call and after the previous one;
+        what it computed is used instead of being computed again (the results are the same).
         """
-        if image_bgr.ndim != 3 or image_bgr.shape[2] != 3 or image_bgr.dtype != np.uint8:
-            raise ValueError(f"expected an H×W×3 uint8 BGR frame, got {image_bgr.dtype} {image_bgr.shape}")
+        self._check_frame(image_bgr)
         if self.mode == "video" and t is None:
             raise ValueError("VIDEO mode needs each frame's time t (seconds)")
         h, w = image_bgr.shape[:2]
         rect = self._prev if self.mode == "video" else None
+        strayed = False
         if rect is not None and pose_image is not None and not follows_pose(rect, pose_image, w, h):
-            rect = None
+            rect, strayed = None, True
             self._smoother.reset()
+        self._strayed = strayed
         detected = False
         if rect is None:
             detected = True
-            rect = self._detect(image_bgr, pose_image)
+            rect = self._detect(image_bgr, pose_image, ahead.whole if ahead is not None else None, strayed)
             if rect is not None and not usable(rect):
                 rect = None
         if rect is None:
             self._lost()
             return FaceResult(None, detected=detected)
-        pts, presence = self.landmarks.run(image_bgr, rect)
+        pts, presence = self._landmarks_on(image_bgr, rect, ahead)
         if presence < self.min_presence and not detected and pose_image is not None:
             # The tracked region lost the face (fast motion); with the pose at hand, look again on
             # this same frame rather than dropping it (FaceLandmarker alone would drop it).
-            detected = True
+            detected = self._strayed = True
             self._smoother.reset()  # as after a lost frame: the filter must not pull towards the old place
-            retry = self._detect(image_bgr, pose_image)
+            retry = self._detect(image_bgr, pose_image, pose_first=True)
             if retry is not None and usable(retry):
                 rect = retry
                 pts, presence = self.landmarks.run(image_bgr, rect)

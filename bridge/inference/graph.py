@@ -21,6 +21,10 @@ Face (``face=True``): then MediaPipe Tasks' FaceLandmarker (:mod:`.face`, in thi
 seeded with this frame's pose image rows fills ``face`` (478 points, 52 blend shape scores, the facial
 transformation matrix); it may find a face in a frame without a person. ``face=False`` loads no face
 model and changes nothing else.
+
+Two at a time (CPU, ``threads`` left to the estimator, 2+ cores): the face landmark model runs beside
+the body on last frame's face region (or the whole-frame face detection), and the two hands beside
+each other, each on half the cores (:class:`runtime.Lanes`); what each step computes is unchanged.
 """
 from __future__ import annotations
 
@@ -33,7 +37,7 @@ from posebridge.inference import roi as roi_mod
 from posebridge.inference.face import FaceLandmarker
 from posebridge.inference.landmarker import PoseLandmarker
 from posebridge.inference.models import BODY_MODELS, FACE_MODELS, ensure_models
-from posebridge.inference.runtime import make_session
+from posebridge.inference.runtime import Lanes, lane_threads, make_session, split_session
 from posebridge.inference.smoothing import (ImageLandmarkSmoother, VisibilitySmoother, WorldLandmarkSmoother,
                                         to_ns)
 
@@ -59,7 +63,9 @@ class PoseEstimator:
     """BlazePose on onnxruntime, matching MediaPipe's PoseLandmarker (full model, one pose).
 
     mode: "video" (tracked, timestamps must increase) or "image" (independent frames).
-    threads: intra-op threads per session (None: onnxruntime's default, one per core).
+    threads: intra-op threads per session, every model one after the other (None: onnxruntime's
+    default, one per core, and on 2+ CPU cores the hands and face models two at a time on half the
+    cores each, see the module docstring).
     provider: "cpu" (default), "cuda", "coreml", "directml", … where the installed onnxruntime has it.
     smooth: in video mode, filter the output landmarks (One Euro + visibility low-pass) like MediaPipe.
     hands: also track both hands (Holistic's hand graph + palm detection); False skips the hand models.
@@ -79,11 +85,15 @@ class PoseEstimator:
         self.smooth = smooth and mode == "video"
         # Never downloads: a missing model is one line naming `posebridge models install`.
         paths = ensure_models(keys=BODY_MODELS + (self.HAND_KEYS if hands else ()) + (FACE_MODELS if face else ()))
+        lane = lane_threads(threads, provider) if hands or face else None
+        #: The side-by-side runner (None: every model one after the other).
+        self.lanes = Lanes() if lane is not None else None
         self.detector = det_mod.PoseDetector(make_session(paths["pose_detection"], provider, threads))
         self.landmarker = PoseLandmarker(make_session(paths["pose_landmark_full"], provider, threads))
         self._rect: roi_mod.Rect | None = None
-        self.hands = self._hand_tracker(paths, mode, provider, threads) if hands else None
-        self.face = FaceLandmarker.from_cache(mode, provider=provider, threads=threads) if face else None
+        self.hands = self._hand_tracker(paths, mode, provider, threads, lane, self.lanes) if hands else None
+        self.face = FaceLandmarker.from_cache(mode, provider=provider, threads=threads, lane_threads=lane) \
+            if face else None
         self._vis = VisibilitySmoother(0.1)
         self._image = ImageLandmarkSmoother(0.05, 80.0, 1.0)
         self._world = WorldLandmarkSmoother(0.1, 40.0, 1.0)
@@ -91,20 +101,18 @@ class PoseEstimator:
         self.last_path = "none"
 
     @staticmethod
-    def _hand_tracker(paths, mode: str, provider: str, threads: int | None):
+    def _hand_tracker(paths, mode: str, provider: str, threads: int | None, lane: int | None,
+                      lanes: Lanes | None):
         from posebridge.inference import hand_roi
         from posebridge.inference.hand_landmarker import HandLandmarkModel
         from posebridge.inference.hands import HandTracker
         from posebridge.inference.palm import PalmHandFinder
-        # One side after the other, each session on all the cores (onnxruntime's parallel loops), not the
-        # two sides at once on one core each in a thread pool: on this shared 2-core machine, interleaved
-        # in one process, the pool gave 44 vs 46 ms per frame at load average 2.5 but 103-124 vs 73-74 ms
-        # at load 6 (a side whose thread is descheduled holds the frame up; onnxruntime's loops let the
-        # calling thread take the work over), and it adds threads that compete with the pipeline's.
-        landmarks = HandLandmarkModel(make_session(paths["hand_landmark_full"], provider, threads))
-        recrop = hand_roi.HandRecropModel(make_session(paths["hand_recrop"], provider, threads))
+        # Both sides at once when `lanes` is given (each on its lane session), one after the other on
+        # all the cores otherwise, and always so for a side alone and for palm detection.
+        landmarks = HandLandmarkModel(split_session(paths["hand_landmark_full"], provider, threads, lane))
+        recrop = hand_roi.HandRecropModel(split_session(paths["hand_recrop"], provider, threads, lane))
         palm = PalmHandFinder(make_session(paths["palm_detection_full"], provider, threads))
-        return HandTracker(landmarks, recrop, mode=mode, palm=palm)
+        return HandTracker(landmarks, recrop, mode=mode, palm=palm, lanes=lanes)
 
     def reset(self) -> None:
         """Forget the tracked ROI, hands and filter state (next frame runs the detector)."""
@@ -119,27 +127,9 @@ class PoseEstimator:
         for f in (self._vis, self._image, self._world):
             f.reset()
 
-    def _no_person(self, bgr: np.ndarray, t: float) -> LandmarkFrame:
-        """No body this frame: forget the body's tracking; palm detection may still find hands."""
-        self._reset_body()
-        left = right = face = None
-        if self.hands is not None:
-            left, right = self.hands.process(bgr, None)
-        if self.face is not None:
-            face = self.face.process(bgr, t, pose_image=None).face
-        h, w = bgr.shape[:2]
-        # (the size also without a person: a landmark journal's header takes its first frame's)
-        return LandmarkFrame(float(t), None, None, image_size=(int(w), int(h)),
-                             left_hand=left, right_hand=right, face=face)
-
-    def process(self, image_bgr: np.ndarray, t: float) -> LandmarkFrame:
-        """One frame → world (33, 5) and image (33, 5) rows, both None when no person was found, and
-        with hands the subject's ``left_hand`` / ``right_hand`` (None each when not found; palm
-        detection may find hands in a frame without a person).
-
-        ``t``: seconds; in video mode it must increase from call to call (filters use the rate).
-        """
-        bgr = _as_bgr(image_bgr)
+    def _body(self, bgr: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """This frame's body (image rows, world rows; smoothed in VIDEO mode), or None when no person
+        was found (the body's tracking is then forgotten)."""
         h, w = bgr.shape[:2]
         rect = self._rect if self.mode == "video" else None
         self.last_path = "tracked"
@@ -147,11 +137,13 @@ class PoseEstimator:
             self.last_path = "detector"
             det = self.detector.detect(bgr)
             if det is None:
-                return self._no_person(bgr, t)
+                self._reset_body()
+                return None
             rect = det_mod.detection_to_rect(det, w, h)
         res = self.landmarker.run(bgr, rect)
         if res.presence < POSE_PRESENCE_THRESHOLD:
-            return self._no_person(bgr, t)
+            self._reset_body()
+            return None
         image, world = res.image, res.world
         if self.mode == "video":
             nxt = roi_mod.rect_from_alignment_points(image[AUX_HIP, :2], image[AUX_SCALE, :2], w, h)
@@ -163,18 +155,53 @@ class PoseEstimator:
                 image = self._image.apply(t_ns, self._vis.apply(image[:COUNT]), w, h, roi_scale)
                 world = self._world.apply(t_ns, world[:COUNT])
                 world[:, 3] = image[:, 3]  # the smoothed visibility, as MediaPipe copies it
+        return image, world
+
+    def process(self, image_bgr: np.ndarray, t: float) -> LandmarkFrame:
+        """One frame → world (33, 5) and image (33, 5) rows, both None when no person was found, and
+        with hands the subject's ``left_hand`` / ``right_hand`` (None each when not found; palm
+        detection may find hands in a frame without a person).
+
+        ``t``: seconds; in video mode it must increase from call to call (filters use the rate).
+        """
+        bgr = _as_bgr(image_bgr)
+        h, w = bgr.shape[:2]
+        ahead = None
+        if self.face is not None and self.lanes is not None and self.face.ahead_useful():
+            # The face's first step needs no pose: its landmark model runs beside the body's.
+            body, ahead = self.lanes.side_by_side(lambda: self._body(bgr, t), lambda: self.face.prefetch(bgr))
+        else:
+            body = self._body(bgr, t)
+        image, world = body if body is not None else (None, None)
+        faces = []
+        # FaceLandmarker, seeded with the pose's face points where its own detector finds no face.
+        face_step = (lambda: faces.append(self.face.process(bgr, t, pose_image=image, ahead=ahead).face)) \
+            if self.face is not None else None
         left = right = None
         if self.hands is not None:
-            # Holistic seeds the hands from the pose it outputs (smoothed in VIDEO mode).
-            left, right = self.hands.process(bgr, image)
-        # FaceLandmarker, seeded with the pose's face points where its own detector finds no face.
-        face = self.face.process(bgr, t, pose_image=image).face if self.face is not None else None
-        return LandmarkFrame(float(t), np.ascontiguousarray(world[:COUNT]), np.ascontiguousarray(image[:COUNT]),
-                             image_size=(int(w), int(h)),     # (the solver's camera model: its aspect ratio)
+            # Holistic seeds the hands from the pose it outputs (smoothed in VIDEO mode); with no
+            # person, palm detection may still find hands. With its landmarks read ahead, the face's
+            # step is short and runs beside the hands; without, it runs after them on all the cores
+            # (the three side by side would leave one core idle while the last one finishes).
+            short = ahead is not None and ahead.rect is not None
+            left, right = self.hands.process(bgr, image, beside=face_step if short else None)
+            if not short and face_step is not None:
+                face_step()
+        elif face_step is not None:
+            face_step()
+        face = faces[0] if faces else None
+        if image is not None:
+            image, world = np.ascontiguousarray(image[:COUNT]), np.ascontiguousarray(world[:COUNT])
+        # (the size also without a person: a landmark journal's header takes its first frame's; it is
+        # also the solver's camera model, its aspect ratio)
+        return LandmarkFrame(float(t), world, image, image_size=(int(w), int(h)),
                              left_hand=left, right_hand=right, face=face)
 
     def close(self) -> None:
-        """Release the sessions."""
+        """Release the sessions (and the side-by-side worker thread)."""
+        if self.lanes is not None:
+            self.lanes.close()
+            self.lanes = None
         self.detector = None
         self.landmarker = None
         self.hands = None

@@ -20,7 +20,7 @@ before the landmark model runs, so no hand is read twice.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
@@ -68,12 +68,15 @@ class HandTracker:
 
     mode: "video" (track from frame to frame) or "image" (every frame from the pose alone).
     palm: optional palm detection (``palm.PalmHandFinder``) for the sides the pose cannot place.
+    lanes: optional ``runtime.Lanes``: the two sides the pose places run side by side (each side's
+    steps and result are the same either way).
     """
 
     landmarks: HandLandmarkModel
     recrop: hand_roi.HandRecropModel
     mode: str = "video"
     palm: Any = None
+    lanes: Any = None
     _state: dict[str, _SideState] = field(init=False, default_factory=lambda: {s: _SideState() for s in SIDES})
     #: Palm detections in a row that filled no side, and frames since the last one (VIDEO back-off).
     _palm_misses: int = field(init=False, default=0)
@@ -107,13 +110,14 @@ class HandTracker:
         self.last_paths[side] = "recrop"
         return recrop
 
-    def process(self, image_bgr: np.ndarray, pose_image: np.ndarray | None) -> tuple[HandLandmarks | None,
-                                                                                    HandLandmarks | None]:
+    def process(self, image_bgr: np.ndarray, pose_image: np.ndarray | None,
+                beside: Callable[[], Any] | None = None) -> tuple[HandLandmarks | None, HandLandmarks | None]:
         """The subject's (left, right) hands in a BGR frame.
 
         ``pose_image``: this frame's BlazePose image rows (33+, x, y normalised, z, visibility, …) as the
         body graph outputs them (smoothed in VIDEO mode, as Holistic feeds its hands), or None when no
-        person was found.
+        person was found. ``beside``: a call to make while the sides the pose places are read (with
+        ``lanes``, at the same time; its result is the caller's to keep), before palm detection.
         """
         h, w = image_bgr.shape[:2]
         found: dict[str, HandLandmarks | None] = {s: None for s in SIDES}
@@ -130,7 +134,9 @@ class HandTracker:
             rect = self._region(image_bgr, seeds[s], s)
             return self.landmarks.run(image_bgr, rect) if rect is not None else None
 
-        found.update({s: one(s) for s in seeds})
+        calls = ([beside] if beside is not None else []) + [lambda s=s: one(s) for s in seeds]
+        done = self.lanes.run(*calls) if self.lanes is not None else [c() for c in calls]
+        found.update(zip(seeds, done[len(done) - len(seeds):]))
         self._check_sides(found, w, h)
         # A side whose pose region held no hand is unplaced too: the pose can be wrong about a hand
         # (a close-up hand reads as a "person" whose wrist sits elsewhere), palm detection is not.
