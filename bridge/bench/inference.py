@@ -81,8 +81,9 @@ while len(frames) < int(sys.argv[3]):
     ok, f = cap.read()
     if not ok: break
     frames.append(cv2.cvtColor(f, cv2.COLOR_BGR2RGB))
-holistic = sys.argv[2] == "holistic"
-graph = (mp.solutions.holistic.Holistic(static_image_mode=False, model_complexity=1) if holistic
+holistic = sys.argv[2] in ("holistic", "holistic-refined")
+graph = (mp.solutions.holistic.Holistic(static_image_mode=False, model_complexity=1,
+                                        refine_face_landmarks=sys.argv[2] == "holistic-refined") if holistic
          else mp.solutions.pose.Pose(static_image_mode=False, model_complexity=1))
 print(json.dumps({"ready": len(frames)}), flush=True)
 with graph:
@@ -98,14 +99,16 @@ with graph:
 
 
 class _MediaPipeWorker:
-    """MediaPipe's own tracker (legacy Holistic, or Pose with ``holistic=False``; full model, VIDEO mode)
+    """MediaPipe's own tracker (legacy Holistic, or Pose with ``holistic=False``; full model, VIDEO mode;
+    ``refined``: Holistic's face with the iris, 478 points like our face's, as the face's target asks)
     in another interpreter, run one pass over the clip at a time *between* our own timed chunks, so the
     two see the same machine load (this machine is shared) and never run at once."""
 
-    def __init__(self, python: str, video: str, holistic: bool):
+    def __init__(self, python: str, video: str, holistic: bool, refined: bool = False):
         self.times: list[float] = []
         self.both: list[float] = []
-        self.proc = subprocess.Popen([python, "-c", _MEDIAPIPE_SCRIPT, video, "holistic" if holistic else "pose",
+        self.proc = subprocess.Popen([python, "-c", _MEDIAPIPE_SCRIPT, video,
+                                      ("holistic-refined" if refined else "holistic") if holistic else "pose",
                                       str(MAX_FRAMES)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                      stderr=subprocess.DEVNULL, text=True)
         json.loads(self.proc.stdout.readline())["ready"]   # its frames decoded, its graph built
@@ -132,9 +135,9 @@ class _MediaPipeWorker:
             self.proc.kill()
 
 
-def _mediapipe_worker(python: str, video: str, holistic: bool) -> _MediaPipeWorker | None:
+def _mediapipe_worker(python: str, video: str, holistic: bool, refined: bool = False) -> _MediaPipeWorker | None:
     try:
-        return _MediaPipeWorker(python, video, holistic)
+        return _MediaPipeWorker(python, video, holistic, refined)
     except (OSError, subprocess.SubprocessError, ValueError, KeyError, TypeError) as exc:
         print(f"posebridge: error: mediapipe comparison failed ({exc.__class__.__name__}); see --mediapipe-python",
               file=sys.stderr)
@@ -155,14 +158,17 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--detector-frames", type=int, default=130, metavar="N",
                     help="frames to run in IMAGE mode, detector on every frame (default 130)")
     ap.add_argument("--threads", type=int, default=None, metavar="N",
-                    help="intra-op threads per onnxruntime session (default: onnxruntime's choice, all cores)")
+                    help="intra-op threads per onnxruntime session, every model one after the other (default: the "
+                         "estimator's choice: all cores, and on 2+ cores the hands and face two at a time on half "
+                         "the cores each)")
     ap.add_argument("--provider", default="cpu", metavar="NAME",
                     help="onnxruntime execution provider: cpu, cuda, coreml, directml, ... (default cpu)")
     ap.add_argument("--no-hands", action="store_true",
                     help="the body alone (no hand models), as `run --no-hands`")
     ap.add_argument("--face", action="store_true",
                     help="also track the face (FaceLandmarker seeded from the pose; default off: the body and hands "
-                         "alone, issue 15's number; MediaPipe's Holistic runs its face model either way)")
+                         "alone, issue 15's number; MediaPipe's Holistic runs its face model either way, and with --face "
+                         "refine_face_landmarks, issue 16's comparison)")
     ap.add_argument("--mediapipe-python", metavar="PYTHON", default=os.environ.get(MEDIAPIPE_PYTHON_ENV),
                     help="a Python with mediapipe==0.10.21 installed (a separate venv): time MediaPipe's own "
                          "legacy Holistic (Pose with --no-hands) in VIDEO mode on the same frames and print the "
@@ -212,7 +218,8 @@ def main(argv: list[str]) -> int:
     dt = 1.0 / 30.0
     rss = []
     warm = min(100, max(args.frames // 10, 1))
-    mp_worker = _mediapipe_worker(args.mediapipe_python, args.video, hands) if args.mediapipe_python else None
+    mp_worker = _mediapipe_worker(args.mediapipe_python, args.video, hands, refined=args.face) \
+        if args.mediapipe_python else None
     chunk = max(args.frames // MEDIAPIPE_ROUNDS, 1)
     for i in range(args.frames):
         if mp_worker is not None and i > warm and (i - warm) % chunk == 0:
@@ -269,7 +276,8 @@ def main(argv: list[str]) -> int:
             mp_worker.close()
         if mp and hands:
             mp_both = mp.get("both_hands_median_ms")
-            print(f"mediapipe 0.10.21 solutions.Holistic (full pose model, hands via hand_recrop, and its face model; "
+            face = "its face model refined (478 points with the iris, as ours)" if args.face else "its face model"
+            print(f"mediapipe 0.10.21 solutions.Holistic (full pose model, hands via hand_recrop, and {face}; "
                   f"video mode; same frames, interleaved with ours): median {mp['median_ms']:.2f} ms"
                   + (f", with both hands {mp_both:.2f} ms (n={mp['both_hands_n']}); posebridge/mediapipe = "
                      f"{med_both / mp_both:.2f} (both hands)" if mp_both else "; it found both hands in no frame"))
