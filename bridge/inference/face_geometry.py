@@ -149,13 +149,22 @@ class FaceGeometry:
         self.meta = metadata
         self.canonical = metadata.canonical.astype(np.float64)
         self.weights = metadata.weights.astype(np.float64)
+        # The fit reads only the Procrustes basis (33 of the 468 points carry a weight; the others
+        # add exact zeros to every sum), so it runs on those alone: ~3x faster, the same matrix to
+        # rounding.
+        self._basis = np.flatnonzero(self.weights > 0)
+        self._basis_canonical = np.ascontiguousarray(self.canonical[:, self._basis])
+        self._basis_weights = np.ascontiguousarray(self.weights[self._basis])
+
+    def _fit(self, pts: np.ndarray) -> np.ndarray:
+        return weighted_procrustes(self._basis_canonical, pts, self._basis_weights)
 
     @classmethod
     def from_file(cls, path: str | Path) -> "FaceGeometry":
         return cls(load_metadata(path))
 
     def _scale(self, pts: np.ndarray) -> float:
-        return float(np.linalg.norm(weighted_procrustes(self.canonical, pts, self.weights)[:3, 0]))
+        return float(np.linalg.norm(self._fit(pts)[:3, 0]))
 
     def matrix(self, image_points: np.ndarray, frame_w: int, frame_h: int) -> np.ndarray:
         """The 4×4 facial transformation matrix (see core.face_landmarks.FaceLandmarks.matrix).
@@ -175,6 +184,8 @@ class FaceGeometry:
         p[1] += bottom
         depth_offset = float(p[2].mean())
 
+        p = np.ascontiguousarray(p[:, self._basis])     # (the depth offset above is the whole mesh's)
+
         def metric(scale: float) -> np.ndarray:
             q = p.copy()
             q[2] = (q[2] - depth_offset + NEAR) / scale   # MoveAndRescaleZ
@@ -187,7 +198,7 @@ class FaceGeometry:
         first[2] = -first[2]
         s1 = self._scale(first)
         s2 = self._scale(metric(s1))
-        return weighted_procrustes(self.canonical, metric(s1 * s2), self.weights)
+        return self._fit(metric(s1 * s2))
 
 
 def rotation_angle_deg(a: np.ndarray, b: np.ndarray) -> float:
