@@ -35,7 +35,10 @@ Bones (``/VMC/Ext/Bone/Pos`` s Unity HumanBodyBones name, f px py pz, f qx qy qz
 ``core.frames`` (the VRM1 ↔ Unity flip is its own inverse: rotation ``(x, −y, −z, w)``, position
 ``(−x, y, z)``); names by ``core.bones.UNITY_NAME``. Only the hips' position is kept (VRM1 metres,
 the sender's avatar's hips height), and :func:`merge` applies it only when asked, since the
-sender's avatar is rarely ours. Bones the pose does not carry are not added.
+sender's avatar is rarely ours. Bones the pose does not carry are not added, but for the eye bones
+(``LeftEye``/``RightEye``, which the body skeleton does not solve): they go to ``Pose.eyes``, the
+one place our own gaze's eye rotations are (a pose without them gets them), and leave through the
+VMC sender as ours would, for an avatar whose lookAt turns eye bones.
 
 Dropped, counted by reason in :attr:`VmcInStats.dropped` and logged at most once per 5 s a reason
 (``bridge.ratelog``): datagrams ``oversized`` (over ``max_datagram`` bytes) or ``malformed`` (not
@@ -62,7 +65,7 @@ from posebridge.core.bones import UNITY_NAME
 from posebridge.core.frames import vrm1_to_unity_position, vrm1_to_unity_rotation
 from posebridge.core.pose import Pose
 from posebridge.errors import UserError
-from posebridge.protocols.vmc import (BLEND_APPLY, BLEND_VAL, BONE_POS, MAX_BLEND_NAME, arkit_name,
+from posebridge.protocols.vmc import (BLEND_APPLY, BLEND_VAL, BONE_POS, EYES, MAX_BLEND_NAME, arkit_name,
                                       read_datagram)
 from posebridge.protocols.vrm0 import VRM0_PRESETS
 from posebridge.ratelog import RateLog
@@ -118,7 +121,7 @@ class Received:
 
     expressions: canonical name (:func:`canonical_name`) → (weight in [0, 1], arrival time).
     bones: VRM 1.0 bone name → (``(4,)`` local rotation ``[x, y, z, w]`` of the normalized bone,
-    VRM1 normalized, unit length; arrival time).
+    VRM1 normalized, unit length; arrival time); the eye bones (``leftEye``/``rightEye``) too.
     hips_position: ``((3,)`` VRM1 metres of the sender's hips, arrival time) or None.
     max_age: seconds after arrival a value is still applied.
     """
@@ -147,7 +150,10 @@ def merge(pose: Pose, received: Received, now: float, *, hips_position: bool = F
     such expression —, else its canonical spelling; the pose's other expressions are kept. A pose without expressions (``None``: no face tracked) gets only the
     received ones. ``look_at`` is left as it is.
     Bones: the rotation of each bone the pose carries, its sign chosen nearest the pose's own
-    (``dot ≥ 0``, so a pose's sign continuity survives the overlay); bones it lacks are skipped.
+    (``dot ≥ 0``, so a pose's sign continuity survives the overlay); bones it lacks are skipped,
+    but for the eye bones (:data:`protocols.vmc.EYES`), which go to ``pose.eyes`` (added to a pose
+    without them; the sign nearest the pose's own eye where it has one). Neither is mirrored with
+    ``--mirror``: that flips our camera's person, not what another Performer sends.
     hips_position: take the sender's hips position too (off by default: it is the sender's avatar's).
     """
     r = received.fresh(now)
@@ -163,7 +169,7 @@ def merge(pose: Pose, received: Received, now: float, *, hips_position: bool = F
                 exprs[name] = w
         if not exprs and pose.expressions is None:
             exprs = None   # nothing the avatar has: still "no face"
-    rotations = pose.rotations
+    rotations, eyes = pose.rotations, pose.eyes
     if r.bones:
         index = {b: i for i, b in enumerate(pose.bones)}
         hits = [(index[b], q) for b, (q, _) in r.bones.items() if b in index]
@@ -171,12 +177,19 @@ def merge(pose: Pose, received: Received, now: float, *, hips_position: bool = F
             rotations = np.array(pose.rotations, dtype=np.float64, copy=True)
             for i, q in hits:
                 rotations[i] = q if float(np.dot(q, rotations[i])) >= 0.0 else -q
+        got = [(e, r.bones[e][0]) for e in EYES if e in r.bones and e not in index]
+        if got:
+            eyes = dict(pose.eyes or {})
+            for e, q in got:
+                mine = eyes.get(e)
+                eyes[e] = q.copy() if mine is None or float(np.dot(q, mine)) >= 0.0 else -q
     hips = pose.hips_position
     if hips_position and r.hips_position is not None:
         hips = r.hips_position[0].copy()
-    if exprs is pose.expressions and rotations is pose.rotations and hips is pose.hips_position:
+    if exprs is pose.expressions and rotations is pose.rotations and hips is pose.hips_position \
+            and eyes is pose.eyes:
         return pose
-    return replace(pose, expressions=exprs, rotations=rotations, hips_position=hips)
+    return replace(pose, expressions=exprs, rotations=rotations, hips_position=hips, eyes=eyes)
 
 
 _LOCAL = frozenset({"127.0.0.1", "localhost", "::1", "0.0.0.0", "::", ""})

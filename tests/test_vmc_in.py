@@ -13,6 +13,7 @@ import logging
 import math
 import socket
 import time
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -28,6 +29,7 @@ from posebridge.protocols.vmc import VmcEncoder
 from posebridge.vmc_in import (MAX_DATAGRAM_IN, MAX_NAMES, Received, VmcInState, VmcReceiver,
                                canonical_name, check_no_loop, merge)
 from posebridge.vmc_sender import VmcSender
+from test_vmc import _frames, oscdump  # noqa: F401  (oscdump: a fixture)
 
 SKEL = default_skeleton()
 #: VRM 0.x BlendShapePreset → VRM 1.0 expression preset (VRMC_vrm-1.0 expressions.md migration table).
@@ -298,3 +300,138 @@ def test_our_own_vmc_target_on_the_vmc_in_port_is_refused_in_one_line():
         with pytest.raises(UserError) as e:
             check_no_loop(host, 39540, [("127.0.0.1", 39539), target])
         assert "\n" not in str(e.value) and "its own stream" in str(e.value)
+
+
+def _forward(q: np.ndarray) -> np.ndarray:
+    """Where a bone turned by ``q`` (VRM1 normalized) looks, from its rest (+Z ahead)."""
+    return quat.rotate(np.asarray(q, float), np.array([0.0, 0.0, 1.0]))
+
+
+def test_eye_bones_become_the_poses_eyes_in_vrm1_and_win_over_ours():
+    """LeftEye/RightEye (Unity local rotations, as VMC's bones are) go to ``Pose.eyes``: the body
+    skeleton solves no eye bones, ``eyes`` is where our gaze's are. Unity is left-handed with +X the
+    avatar's right: ``Quaternion.Euler(0, 12, 0) * forward = (sin 12°, 0, cos 12°)`` looks to the
+    avatar's right, ``Quaternion.Euler(-9, 0, 0) * forward = (0, sin 9°, cos 9°)`` looks up."""
+    s12, c12 = math.sin(math.radians(6)), math.cos(math.radians(6))       # half angles
+    s9, c9 = math.sin(math.radians(-4.5)), math.cos(math.radians(-4.5))
+    st = VmcInState(bones=True, max_age=0.5)
+    st.add(_bundle(_msg("/VMC/Ext/Bone/Pos", "LeftEye", 1.0, 2.0, 3.0, 0.0, s12, 0.0, c12),
+                   _msg("/VMC/Ext/Bone/Pos", "righteye", 0.0, 0.0, 0.0, s9, 0.0, 0.0, c9)), "phone:1", 10.0)
+    assert st.stats().bones == 2 and not st.stats().dropped
+    # A pose without eyes (no face of ours, or an expression lookAt) gets theirs.
+    bare = _pose({"aa": 0.5})
+    got = merge(bare, st.received(), 10.2)
+    assert set(got.eyes) == {"leftEye", "rightEye"} and bare.eyes is None
+    # VRM1 normalized: the avatar's right is -X (CONTRACT.md's frames table).
+    np.testing.assert_allclose(_forward(got.eyes["leftEye"]), [-math.sin(math.radians(12)), 0.0,
+                                                               math.cos(math.radians(12))], atol=1e-6)
+    np.testing.assert_allclose(_forward(got.eyes["rightEye"]), [0.0, math.sin(math.radians(9)),
+                                                                math.cos(math.radians(9))], atol=1e-6)
+    # The body, the expressions and the hips are ours, untouched.
+    assert got.rotations is bare.rotations and got.expressions == {"aa": 0.5}
+    np.testing.assert_array_equal(got.hips_position, bare.hips_position)
+    # Ours (the face tracked): theirs win, each with the sign nearest ours; an eye they do not send stays ours.
+    ours = replace(bare, eyes={"leftEye": np.array([0.0, 0.0, 0.0, -1.0])})
+    st2 = VmcInState(bones=True)
+    st2.add(_msg("/VMC/Ext/Bone/Pos", "LeftEye", 0.0, 0.0, 0.0, 0.0, s12, 0.0, c12).build().dgram, "phone:1", 10.0)
+    won = merge(ours, st2.received(), 10.0)
+    np.testing.assert_allclose(won.eyes["leftEye"], [0.0, s12, 0.0, -c12], atol=1e-6)
+    assert set(won.eyes) == {"leftEye"}
+    np.testing.assert_array_equal(ours.eyes["leftEye"], [0.0, 0.0, 0.0, -1.0])   # merge is pure
+    # The age limit, as for every bone: past it our own eyes come back.
+    assert merge(ours, st.received(), 10.51) is ours
+    # Not taken unless bones are.
+    off = VmcInState()
+    off.add(_msg("/VMC/Ext/Bone/Pos", "LeftEye", 0.0, 0.0, 0.0, 0.0, s12, 0.0, c12).build().dgram, "phone:1", 10.0)
+    assert merge(bare, off.received(), 10.0) is bare and off.stats().dropped == {"unused": 1}
+
+
+def test_another_posebridges_eye_bones_round_trip():
+    """Our own VmcSender's eye bones (issue 16's "eye bones as bones") back into Pose.eyes: the one
+    frame conversion, there and back, within float32."""
+    from posebridge.solving import look_at_eyes
+    theirs = replace(_pose({"blink": 0.5}, seed=4),
+                     eyes={"leftEye": quat.normalize(np.array([0.05, 0.12, 0.0, 0.99])),
+                           "rightEye": quat.normalize(np.array([-0.07, 0.1, 0.01, 0.99]))})
+    with VmcReceiver(0, bones=True) as rx:
+        sender = VmcSender([("127.0.0.1", rx.port)], SKEL, eyes=look_at_eyes(None))
+        try:
+            sender.send(theirs)
+            n = len(sender.encoder.encode(theirs, 0.0))
+        finally:
+            sender.close()
+        _wait(rx, n)
+        got = merge(_pose(None, seed=5), rx.received(), time.monotonic())
+    assert rx.stats().bones == len(SKEL.names) + 2
+    for e in ("leftEye", "rightEye"):
+        np.testing.assert_allclose(got.eyes[e], theirs.eyes[e], atol=1e-6)
+
+
+#: Unity local rotations a face tracker sends for the eyes (each held ~1 s): looks right, up-left, down.
+EYE_STREAM = [
+    {"LeftEye": (0.0, 0.104528, 0.0, 0.994522), "RightEye": (0.0, 0.087156, 0.0, 0.996195)},
+    {"LeftEye": (-0.061049, -0.078459, 0.0, 0.995046), "RightEye": (-0.052336, -0.069756, 0.0, 0.996190)},
+    {"LeftEye": (0.078459, 0.0, 0.0, 0.996917), "RightEye": (0.078459, 0.0, 0.0, 0.996917)},
+]
+
+
+@pytest.mark.parametrize("mirror", [False, True], ids=["plain", "mirrored"])
+def test_a_run_passes_received_eye_bones_to_its_vmc_output(tmp_path, oscdump, mirror):
+    """A real ``posebridge run`` (the bundled sample: a body and no face of ours) with ``--vmc-in``
+    and ``--vmc`` to oscdump: the eye bones a tracker sends with python-osc leave our VMC sender as
+    they were sent (within 1e-5: float32 and oscdump's six decimals), at our avatar's eye offsets,
+    mirrored run or not (``--mirror`` flips our camera's person, not another Performer's bones);
+    once the tracker stops and its values age out, the eyes go to rest once, as ours do."""
+    from test_run import _read_banner, _start
+    from posebridge.solving import look_at_eyes
+    from posebridge.sources import SAMPLE_RECORDING
+    port_in = _free_port()
+    p = _start(["run", "--source", str(SAMPLE_RECORDING), "--loop", "--no-ws", "--vmc", f"127.0.0.1:{oscdump.port}",
+                "--vmc-in", str(port_in), "--duration", "30", "--log-interval", "0", *(["--mirror"] if mirror else [])],
+               tmp_path)
+    try:
+        _read_banner(p)
+        c = SimpleUDPClient("127.0.0.1", port_in)
+        for held in EYE_STREAM:
+            end = time.monotonic() + 1.0
+            while time.monotonic() < end:
+                for name, q in held.items():
+                    # The sender's own eye position (ignored: the position sent is our avatar's offset).
+                    c.send_message("/VMC/Ext/Bone/Pos", [name, 1.0, 2.0, 3.0, *q])
+                time.sleep(1 / 30)
+        time.sleep(1.0)   # past the 0.5 s age limit
+    finally:
+        p.terminate()
+        out, err = p.communicate(timeout=20)
+    assert p.returncode == 0 and "Traceback" not in err, err
+    frames = _frames(oscdump.messages(expect_t=10 ** 9, timeout=1.0))
+    assert len(frames) >= 60
+    rest = {e: v for e, v in look_at_eyes(None).items()}
+    matched = {k: 0 for k in range(len(EYE_STREAM))}
+    at_rest = 0
+    for frame in frames:
+        eyes = {m[2][0]: m[2][1:] for m in frame if m[0] == "/VMC/Ext/Bone/Pos" and m[2][0] in ("LeftEye", "RightEye")}
+        assert "Head" in {m[2][0] for m in frame if m[0] == "/VMC/Ext/Bone/Pos"}
+        if not eyes:
+            continue
+        assert set(eyes) == {"LeftEye", "RightEye"}, eyes
+        for name, v in eyes.items():   # our avatar's eye offset from the head, in Unity's frame
+            vrm = "leftEye" if name == "LeftEye" else "rightEye"
+            np.testing.assert_allclose(v[:3], rest[vrm] * [-1.0, 1.0, 1.0], atol=1e-5)
+        got = np.array([eyes["LeftEye"][3:], eyes["RightEye"][3:]])
+        hits = [k for k, held in enumerate(EYE_STREAM)
+                if np.abs(got - np.array([held["LeftEye"], held["RightEye"]])).max() <= 1e-5]
+        if hits:
+            matched[hits[0]] += 1
+        else:   # nothing in between: only the one rest frame after the stream stopped
+            np.testing.assert_allclose(got, [[0, 0, 0, 1], [0, 0, 0, 1]], atol=1e-6)
+            at_rest += 1
+    assert all(n >= 5 for n in matched.values()), matched
+    assert at_rest >= 1
+    assert "VMC in on 127.0.0.1:" in out and " 0 bones" not in out
+
+
+def _free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
