@@ -217,8 +217,14 @@ def reduce_keys(times: np.ndarray, values: np.ndarray, tolerance: float, rotatio
     return kept
 
 
-def _add_track(buf: BufferBuilder, anim: dict, node: int, path: str, times: np.ndarray,
+#: KHR_animation_pointer: a channel whose target is a JSON pointer into the glTF (``/materials/…``).
+POINTER = "KHR_animation_pointer"
+
+
+def _add_track(buf: BufferBuilder, anim: dict, node: int | None, path: str, times: np.ndarray,
                values: np.ndarray, time_cache: dict) -> None:
+    """One LINEAR sampler and its channel: on ``node``'s ``path`` (rotation, translation, weights),
+    or, with ``node`` None, on the JSON pointer ``path`` (KHR_animation_pointer, declared used)."""
     t32 = times.astype(np.float32)
     key = t32.tobytes()  # tracks with the same keys share one input accessor
     inp = time_cache.get(key)
@@ -226,18 +232,26 @@ def _add_track(buf: BufferBuilder, anim: dict, node: int, path: str, times: np.n
         inp = time_cache[key] = buf.add_accessor(t32, minmax=True)
     out = buf.add_accessor(values.astype(np.float32))
     anim["samplers"].append({"input": inp, "output": out, "interpolation": "LINEAR"})
-    anim["channels"].append({"sampler": len(anim["samplers"]) - 1, "target": {"node": node, "path": path}})
+    if node is None:
+        target = {"path": "pointer", "extensions": {POINTER: {"pointer": path}}}
+        used = buf.gltf.setdefault("extensionsUsed", [])
+        if POINTER not in used:
+            used.append(POINTER)
+    else:
+        target = {"node": node, "path": path}
+    anim["channels"].append({"sampler": len(anim["samplers"]) - 1, "target": target})
 
 
 def add_animation(buf: BufferBuilder, tracks: Tracks, rotation_nodes: dict[int, int],
                   rotations: np.ndarray, hips_node: int, hips: np.ndarray,
                   tolerance_deg: float | None, hips_tolerance: float | None, name: str,
-                  extra: list[tuple[int, str, np.ndarray, np.ndarray]] = ()) -> dict:
+                  extra: list[tuple[int | None, str, np.ndarray, np.ndarray]] = ()) -> dict:
     """Append one glTF animation to ``buf.gltf``: a rotation channel per ``rotation_nodes`` item
     (column → node) and a translation channel on ``hips_node``. ``rotations (N, B, 4)`` / ``hips (N, 3)``
     are the values in the target nodes' own local spaces. Rotation keys are re-made unit and
     sign-continuous; with ``tolerance_deg`` each track is reduced (:func:`reduce_keys`).
-    ``extra``: further channels as they are, ``(node, path, times, values)``."""
+    ``extra``: further channels as they are, ``(node, path, times, values)``; node None: ``path`` is
+    a KHR_animation_pointer JSON pointer."""
     anim: dict = {"name": name, "channels": [], "samplers": []}
     cache: dict = {}
     t = tracks.times

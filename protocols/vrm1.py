@@ -3,7 +3,8 @@ normalized space (+Y up, faces +Z, metres), so its space conversions are the ide
 
 Expressions: ``expressions.preset`` (keys are VRM 1.0 preset names) and ``expressions.custom`` (keys
 are the avatar's own names), each with ``morphTargetBinds`` (node, index, weight 0–1) and
-``isBinary``. lookAt: ``type`` ``bone`` | ``expression`` with ``rangeMapHorizontalInner/Outer``,
+``isBinary``, ``overrideBlink/LookAt/Mouth`` and ``materialColorBinds`` (read for the bake:
+:func:`expression_rules`). lookAt: ``type`` ``bone`` | ``expression`` with ``rangeMapHorizontalInner/Outer``,
 ``rangeMapVerticalDown/Up`` (``inputMaxValue`` degrees, ``outputScale`` degrees or weight) and
 ``offsetFromHeadBone``; missing values take three-vrm's defaults (VRMLookAtLoaderPlugin): 90° in,
 10° out for bones, 1 for expressions; offset (0, 0.06, 0).
@@ -13,7 +14,8 @@ from __future__ import annotations
 import numpy as np
 
 from posebridge.core.face_expressions import ExpressionTarget, LookAtSpec, perfect_sync_names
-from posebridge.protocols.vrm_version import VrmExpressionsError, VrmVersion, number, range_map
+from posebridge.protocols.vrm_version import (ColorBind, ExpressionRules, VrmExpressionsError, VrmVersion, number,
+                                              range_map)
 
 EXTENSION = "VRMC_vrm"
 
@@ -76,8 +78,40 @@ def expression_binds(gltf: dict) -> dict[str, tuple[bool, list]]:
     return out
 
 
+#: The override values the spec allows; anything else is shown as ``none`` (as three-vrm does).
+OVERRIDES = ("none", "block", "blend")
+#: materialColorBinds' types (VRMC_vrm-1.0 expressions.md).
+COLOR_TYPES = ("color", "emissionColor", "shadeColor", "matcapColor", "rimColor", "outlineColor")
+
+
+def _colors(e: dict, materials: int) -> tuple[ColorBind, ...]:
+    """``materialColorBinds`` that name a material the file has, a known type and 3–4 numbers."""
+    out = []
+    for b in e.get("materialColorBinds") or []:
+        if not isinstance(b, dict):
+            continue
+        m, kind, v = b.get("material"), b.get("type"), b.get("targetValue")
+        if (isinstance(m, int) and 0 <= m < materials and kind in COLOR_TYPES and isinstance(v, list)
+                and len(v) in (3, 4) and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
+            out.append((m, kind, tuple(float(x) for x in v)))
+    return tuple(out)
+
+
+def expression_rules(gltf: dict) -> dict[str, ExpressionRules]:
+    """Each expression's ``isBinary``, ``overrideBlink``/``LookAt``/``Mouth`` and material color binds."""
+    materials = len(gltf.get("materials", []))
+
+    def override(e: dict, key: str) -> str:
+        v = e.get(key, "none")
+        return v if v in OVERRIDES else "none"
+
+    return {name: ExpressionRules(bool(e.get("isBinary", False)), override(e, "overrideBlink"),
+                                  override(e, "overrideLookAt"), override(e, "overrideMouth"), _colors(e, materials))
+            for name, e in _groups(gltf["extensions"][EXTENSION]).items() if isinstance(e, dict)}
+
+
 def _same(a: np.ndarray) -> np.ndarray:
     return np.asarray(a, dtype=np.float64)
 
 
-VRM1 = VrmVersion(1, EXTENSION, humanoid, expressions, expression_binds, _same, _same, _same)
+VRM1 = VrmVersion(1, EXTENSION, humanoid, expressions, expression_binds, expression_rules, _same, _same, _same)

@@ -15,10 +15,18 @@ The face: the poses' expression weights drive the avatar's own expression binds 
 ``weights`` channels, one per mesh node that a bound expression reaches — VRM 1.0
 ``expressions.preset/custom[name].morphTargetBinds`` (node, index, weight 0–1), VRM 0.x
 ``blendShapeGroups[].binds`` (mesh, index, weight 0–100; every node showing that mesh), a 0.x preset
-under its VRM 1.0 name (``a`` → ``aa`` …). A target's weight is its rest weight plus the sum of
-``expression weight × bind weight`` over the expressions that bind it, clipped to [0, 1]; a binary
-expression (``isBinary``) counts as 1 above 0.5 and 0 below, as UniVRM and three-vrm apply it.
-Material binds and the expressions' override rules are not baked.
+under its VRM 1.0 name (``a`` → ``aa`` …). The weights baked are the ones a player shows
+(``vrm_expressions.shown_weights``: isBinary, then VRM 1.0's overrideBlink/LookAt/Mouth ``block`` |
+``blend``, as three-vrm applies them). A target's weight is its rest weight plus the sum of
+``shown weight × bind weight`` over the expressions that bind it, clipped to [0, 1].
+
+Material color binds (VRM 1.0 ``materialColorBinds`` of type ``color`` / ``emissionColor``; VRM 0.x
+``materialValues`` ``_Color`` / ``_EmissionColor`` on the materials of that name) animate the
+material's ``pbrMetallicRoughness.baseColorFactor`` (RGBA; alpha 1 when a target gives 3 numbers)
+/ ``emissiveFactor`` through KHR_animation_pointer: rest + Σ shown weight × (target − rest), as
+three-vrm's VRMExpressionMaterialColorBind, clipped to [0, 1]. MToon's shade, matcap, rim and
+outline colors and texture transform binds (``_MainTex_ST``) are not baked: no core glTF property
+holds them.
 
 The gaze: for an avatar whose lookAt is ``bone`` type, the poses' ``look_at`` turns its eye bone
 nodes (those it has) through its own range maps (``core.face_expressions.eye_rotations``, as the
@@ -39,7 +47,7 @@ from posebridge.protocols.files import write_atomic
 from posebridge.protocols.glb import BufferBuilder, check_layout
 from posebridge.protocols.tracks import Tracks, add_animation, pose_tracks
 from posebridge.protocols.vrm import Avatar
-from posebridge.protocols.vrm_expressions import expression_binds
+from posebridge.protocols.vrm_expressions import ExpressionRules, expression_binds, expression_rules, shown_weights
 
 ANIMATION_NAME = "posebridge"
 
@@ -54,20 +62,14 @@ def _trs(node: dict, local_rotation: np.ndarray) -> None:
     node["scale"] = [float(v) for v in np.linalg.norm(m[:3, :3], axis=0)]
 
 
-def _morph_channels(gltf: dict, tracks: Tracks) -> list[tuple[int, str, np.ndarray, np.ndarray]]:
-    """``weights`` channels (node, "weights", times, (N·T,) values) for the mesh nodes the poses'
-    expressions reach through the avatar's binds (see the module docstring)."""
-    if not tracks.expressions:
-        return []
+def _morph_channels(gltf: dict, tracks: Tracks, shown: dict[str, np.ndarray]
+                    ) -> list[tuple[int, str, np.ndarray, np.ndarray]]:
+    """``weights`` channels (node, "weights", times, (N·T,) values) for the mesh nodes the shown
+    expression weights reach through the avatar's binds (see the module docstring)."""
     binds = expression_binds(gltf)
     per_node: dict[int, np.ndarray] = {}
-    for name, w in tracks.expressions.items():
-        if name not in binds:
-            continue
-        binary, bs = binds[name]
-        if binary:
-            w = (w > 0.5).astype(np.float64)
-        for node, index, weight in bs:
+    for name, w in shown.items():
+        for node, index, weight in binds.get(name, (False, []))[1]:
             acc = per_node.get(node)
             if acc is None:
                 mesh = gltf["meshes"][gltf["nodes"][node]["mesh"]]
@@ -77,6 +79,34 @@ def _morph_channels(gltf: dict, tracks: Tracks) -> list[tuple[int, str, np.ndarr
             acc[:, index] += weight * w
     return [(node, "weights", tracks.times, np.clip(acc, 0.0, 1.0).reshape(-1))
             for node, acc in sorted(per_node.items())]
+
+
+#: A color bind's type → (its glTF material property as a JSON pointer after ``/materials/{i}``,
+#: that property's default). Only the core glTF properties a player animates are baked: MToon's
+#: shade, matcap, rim and outline colors live in VRMC_materials_mtoon.
+COLOR_POINTERS = {"color": ("/pbrMetallicRoughness/baseColorFactor", (1.0, 1.0, 1.0, 1.0)),
+                  "emissionColor": ("/emissiveFactor", (0.0, 0.0, 0.0))}
+
+
+def _color_channels(gltf: dict, tracks: Tracks, shown: dict[str, np.ndarray], rules: dict[str, ExpressionRules]
+                    ) -> list[tuple[None, str, np.ndarray, np.ndarray]]:
+    """KHR_animation_pointer channels (None, pointer, times, (N, 3|4) values) for the material
+    colors the shown expression weights reach (see the module docstring)."""
+    per_pointer: dict[str, np.ndarray] = {}
+    for name, w in shown.items():
+        for material, kind, target in rules[name].colors:
+            if kind not in COLOR_POINTERS:
+                continue
+            suffix, default = COLOR_POINTERS[kind]
+            pointer = f"/materials/{material}{suffix}"
+            m = gltf["materials"][material]
+            rest = np.asarray((m.get("pbrMetallicRoughness") or {}).get("baseColorFactor", default) if kind == "color"
+                              else m.get("emissiveFactor", default), dtype=np.float64)
+            # three-vrm's material color bind: rest + weight · (target − rest); alpha 1 when not given.
+            goal = np.asarray((*target, 1.0)[:len(rest)])
+            acc = per_pointer.setdefault(pointer, np.tile(rest, (len(w), 1)))
+            acc += w[:, None] * (goal - rest)
+    return [(None, p, tracks.times, np.clip(acc, 0.0, 1.0)) for p, acc in sorted(per_pointer.items())]
 
 
 def _eye_rotations(avatar: Avatar, tracks: Tracks) -> tuple[tuple[str, ...], np.ndarray]:
@@ -122,9 +152,12 @@ def bake(avatar: Avatar, poses: list[Pose], fps: float | None = None):
 
     buffers = gltf.get("buffers", [])
     check_bakeable(avatar)
+    rules = expression_rules(gltf)
+    shown = shown_weights(tracks.expressions, rules)
     buf = BufferBuilder(gltf, bytearray(avatar.glb.bin))
     add_animation(buf, tracks, {i: int(node) for i, node in enumerate(nodes_idx)}, raw,
-                  int(nodes_idx[h]), hips, None, None, ANIMATION_NAME, _morph_channels(gltf, tracks))
+                  int(nodes_idx[h]), hips, None, None, ANIMATION_NAME,
+                  _morph_channels(gltf, tracks, shown) + _color_channels(gltf, tracks, shown, rules))
     out = buf.finish()
     # finish() writes a fresh buffers list: keep buffer 0's other keys and any further buffers.
     if buffers:

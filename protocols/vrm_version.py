@@ -24,6 +24,23 @@ class VrmExpressionsError(FormatError):
 #: A morph target bind: (glTF node, morph target index, weight 0–1).
 Bind = tuple[int, int, float]
 
+#: A material color bind: (glTF material index, three-vrm's type — ``color`` | ``emissionColor`` |
+#: ``shadeColor`` | ``matcapColor`` | ``rimColor`` | ``outlineColor`` —, target RGBA or RGB, linear).
+ColorBind = tuple[int, str, tuple[float, ...]]
+
+
+@dataclass(frozen=True)
+class ExpressionRules:
+    """How an expression's weight is shown (VRMC_vrm-1.0 expressions.md): ``is_binary`` (shown 1
+    above 0.5, else 0); ``override_blink``/``_look_at``/``_mouth``: ``none`` | ``block`` | ``blend``
+    (VRM 0.x has no override rules: ``none``); ``colors``: its material color binds."""
+
+    is_binary: bool = False
+    override_blink: str = "none"
+    override_look_at: str = "none"
+    override_mouth: str = "none"
+    colors: tuple[ColorBind, ...] = ()
+
 
 @dataclass(frozen=True)
 class VrmVersion:
@@ -36,6 +53,7 @@ class VrmVersion:
     expressions: extension object → the avatar's expression names (VRM 1.0 preset names) and lookAt.
     expression_binds: glTF JSON → {expression name (VRM 1.0 names for presets): (is binary, morph
         target binds as the file gives them, weights scaled to 0–1)}.
+    expression_rules: glTF JSON → {expression name: its :class:`ExpressionRules` (checked)}.
     to_normalized_position, from_normalized_position: ``(..., 3)`` positions, file space ↔ VRM1
         normalized space (metres).
     from_normalized_rotation: ``(..., 4)`` ``[x, y, z, w]`` rotations, VRM1 normalized → file space.
@@ -46,6 +64,7 @@ class VrmVersion:
     humanoid: Callable[[dict], dict[str, object]]
     expressions: Callable[[dict], ExpressionTarget]
     expression_binds: Callable[[dict], dict[str, tuple[bool, list[tuple[object, object, object]]]]]
+    expression_rules: Callable[[dict], dict[str, ExpressionRules]]
     to_normalized_position: Callable[[np.ndarray], np.ndarray]
     from_normalized_position: Callable[[np.ndarray], np.ndarray]
     from_normalized_rotation: Callable[[np.ndarray], np.ndarray]

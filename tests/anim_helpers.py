@@ -31,7 +31,8 @@ def need_node() -> None:
     """Skip (with the setup step) when Node or the npm packages are missing."""
     if shutil.which("node") is None:
         pytest.skip("node not found (Node 20 is needed for the three-vrm / validator checks)")
-    for pkg in ("three", "@pixiv/three-vrm", "@pixiv/three-vrm-animation", "gltf-validator"):
+    for pkg in ("three", "@pixiv/three-vrm", "@pixiv/three-vrm-animation", "gltf-validator",
+                "@needle-tools/three-animation-pointer"):
         if not (ROOT / "node_modules" / pkg / "package.json").exists():
             pytest.skip(f"npm package {pkg} missing: run `npm install` in {ROOT}")
 

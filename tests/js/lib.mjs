@@ -6,6 +6,7 @@ import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { VRMLoaderPlugin } from '@pixiv/three-vrm';
 import { VRMAnimationLoaderPlugin } from '@pixiv/three-vrm-animation';
+import { GLTFAnimationPointerExtension } from '@needle-tools/three-animation-pointer';
 
 // GLTFLoader reads `self.URL` for embedded images; Node has URL on globalThis.
 globalThis.self ??= globalThis;
@@ -23,19 +24,24 @@ class NoTextures {
   loadTexture() { return Promise.resolve(new THREE.Texture()); }
 }
 
-function loader() {
+// animationPointer: also play KHR_animation_pointer channels (material colors), with Needle's
+// GLTFLoader plugin that three.js's docs name for it (it takes over loadAnimation, so only the
+// baked-.vrm reader asks for it).
+function loader({ animationPointer = false } = {}) {
   const l = new GLTFLoader();
   l.register((parser) => new NoTextures(parser));
+  if (animationPointer) l.register((parser) => new GLTFAnimationPointerExtension(parser));
   l.register((parser) => new VRMLoaderPlugin(parser, { autoUpdateHumanBones: true }));
   l.register((parser) => new VRMAnimationLoaderPlugin(parser));
   return l;
 }
 
-/** Parse a .glb/.vrm/.vrma file → three's gltf result (with userData.vrm / vrmAnimations). */
-export async function loadFile(path) {
+/** Parse a .glb/.vrm/.vrma file → three's gltf result (with userData.vrm / vrmAnimations);
+ * options.animationPointer: see loader(). */
+export async function loadFile(path, options = {}) {
   const buf = readFileSync(path);
   const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength);
-  return new Promise((resolve, reject) => loader().parse(ab, '', resolve, reject));
+  return new Promise((resolve, reject) => loader(options).parse(ab, '', resolve, reject));
 }
 
 export const round = (v, n = 7) => Number(v.toFixed(n));

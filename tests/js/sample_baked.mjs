@@ -7,11 +7,13 @@
 // rest local rotation, both read from three's scene graph before playing: the inverse of three-vrm's
 // VRMHumanoidRig.update(). Rotations and positions are in the model's own glTF space (VRM 0.x: −Z
 // facing). Prints JSON: {metaVersion, warnings, animations, bones: {name: [[x,y,z,w]...]},
-// hipsWorld: [[x,y,z]...], morphs: {mesh name: [[influence per morph target] per time]}}.
+// hipsWorld: [[x,y,z]...], morphs: {mesh name: [[influence per morph target] per time]},
+// colors: {glTF material index: {baseColor: [[r,g,b,opacity]...], emissive: [[r,g,b] | null...]}}}.
+// KHR_animation_pointer channels (material colors) play through Needle's plugin (lib.mjs).
 import { loadFile, parseArgs, quatArray, vecArray, warnings, THREE } from './lib.mjs';
 
 const args = parseArgs(process.argv.slice(2));
-const gltf = await loadFile(args._[0]);
+const gltf = await loadFile(args._[0], { animationPointer: true });
 const vrm = gltf.userData.vrm;
 const loadWarnings = warnings.splice(0);
 const want = args.animation ?? 'posebridge';
@@ -42,6 +44,15 @@ const hipsWorld = [];
 const morphMeshes = [];
 vrm.scene.traverse((o) => { if (o.isMesh && o.morphTargetInfluences) morphMeshes.push(o); });
 const morphs = Object.fromEntries(morphMeshes.map((o) => [o.name, []]));
+// Material colors by glTF material index (three's linear working space, as the file stores them).
+const materials = new Map();
+vrm.scene.traverse((o) => {
+  for (const m of [o.material].flat()) {
+    const i = m && gltf.parser.associations.get(m)?.materials;
+    if (i !== undefined && !materials.has(i)) materials.set(i, m);
+  }
+});
+const colors = Object.fromEntries([...materials.keys()].map((i) => [i, { baseColor: [], emissive: [] }]));
 const q = new THREE.Quaternion();
 const p = new THREE.Vector3();
 for (const t of args.times ?? [0]) {
@@ -55,6 +66,10 @@ for (const t of args.times ?? [0]) {
   rest.hips.node.getWorldPosition(p);
   hipsWorld.push(vecArray(p));
   for (const o of morphMeshes) morphs[o.name].push(Array.from(o.morphTargetInfluences, (v) => Number(v.toFixed(7))));
+  for (const [i, m] of materials) {
+    colors[i].baseColor.push([m.color.r, m.color.g, m.color.b, m.opacity].map((v) => Number(v.toFixed(7))));
+    colors[i].emissive.push(m.emissive ? [m.emissive.r, m.emissive.g, m.emissive.b].map((v) => Number(v.toFixed(7))) : null);
+  }
 }
 console.log(JSON.stringify({
   metaVersion: vrm.meta.metaVersion,
@@ -64,4 +79,5 @@ console.log(JSON.stringify({
   bones,
   hipsWorld,
   morphs,
+  colors,
 }));
