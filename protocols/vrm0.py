@@ -6,8 +6,8 @@ Names are given in VRM 1.0's vocabulary: the thumb shifts one joint (``leftThumb
 ``leftThumbMetacarpal``…) and a blend shape group's ``presetName`` becomes the VRM 1.0 preset name
 (``a`` → ``aa``…; for ``unknown``, the group's ``name`` as the avatar spells it). Blend shape
 binds are (mesh, index, weight 0–100): every node showing that mesh gets the bind, weight / 100;
-``materialValues`` colors (``_Color`` …) become color binds on the materials of that name, values
-as given, as three-vrm reads them. VRM 0.x has no override rules.
+``materialValues`` colors (``_Color`` …) and ``_MainTex_ST`` become color and texture transform
+binds on the materials of that name, values as given, as three-vrm reads them. VRM 0.x has no override rules.
 lookAt: ``firstPerson``'s ``lookAtTypeName`` ``Bone`` | ``BlendShape`` and its degree maps
 ``lookAtHorizontalInner`` … (``xRange`` degrees, ``yRange`` output; curves read as linear, as
 three-vrm does) and ``firstPersonBoneOffset`` (z negated: VRM 0.x faces −Z); missing values take
@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from posebridge.core.face_expressions import ExpressionTarget, LookAtSpec, perfect_sync_names
 from posebridge.core.frames import vrm0_to_vrm1_position, vrm1_to_vrm0_position, vrm1_to_vrm0_rotation
-from posebridge.protocols.vrm_version import ExpressionRules, VrmExpressionsError, VrmVersion, number, range_map
+from posebridge.protocols.vrm_version import ExpressionRules, VrmExpressionsError, VrmVersion, number, numbers, range_map
 
 EXTENSION = "VRM"
 
@@ -103,15 +103,16 @@ def expression_binds(gltf: dict) -> dict[str, tuple[bool, list]]:
 
 
 #: materialValues' propertyName → three-vrm's color bind type (its v0ExpressionMaterialColorMap;
-#: ``_MainTex_ST``, a texture transform, is not a color).
+#: ``_MainTex_ST`` is the texture transform).
 COLOR_PROPERTIES = {"_Color": "color", "_EmissionColor": "emissionColor", "_ShadeColor": "shadeColor",
                     "_RimColor": "rimColor", "_OutlineColor": "outlineColor"}
 
 
 def expression_rules(gltf: dict) -> dict[str, ExpressionRules]:
-    """Each group's ``isBinary`` (VRM 0.x has no override rules) and its ``materialValues`` colors:
-    every material of that ``materialName`` (glTF ``materials[].name``), the first group of a name
-    wins (as :func:`expression_binds`)."""
+    """Each group's ``isBinary`` (VRM 0.x has no override rules) and its ``materialValues``: colors
+    and the ``_MainTex_ST`` texture transform (its offset turned to glTF's top-left origin, as
+    three-vrm and UniVRM's migration do), on every material of that ``materialName`` (glTF
+    ``materials[].name``); the first group of a name wins (as :func:`expression_binds`)."""
     by_name: dict[str, list[int]] = {}
     for i, m in enumerate(gltf.get("materials", [])):
         if isinstance(m, dict) and isinstance(m.get("name"), str):
@@ -120,16 +121,17 @@ def expression_rules(gltf: dict) -> dict[str, ExpressionRules]:
     for name, g in _groups(gltf["extensions"][EXTENSION]):
         if name in out:
             continue
-        colors = []
+        colors, textures = [], []
         for mv in g.get("materialValues") or []:
             if not isinstance(mv, dict):
                 continue
-            kind, v = COLOR_PROPERTIES.get(mv.get("propertyName")), mv.get("targetValue")
-            if kind is None or not (isinstance(v, list) and len(v) in (3, 4) and all(
-                    isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
-                continue
-            colors += [(m, kind, tuple(float(x) for x in v)) for m in by_name.get(mv.get("materialName"), [])]
-        out[name] = ExpressionRules(bool(g.get("isBinary", False)), colors=tuple(colors))
+            prop, mats = mv.get("propertyName"), by_name.get(mv.get("materialName"), [])
+            if prop == "_MainTex_ST" and (st := numbers(mv.get("targetValue"), (4,))) is not None:
+                # Unity's (scale u, v, offset u, v) from the bottom left → glTF UVs from the top left.
+                textures += [(m, st[:2], (st[2], 1.0 - st[3] - st[1])) for m in mats]
+            elif prop in COLOR_PROPERTIES and (v := numbers(mv.get("targetValue"), (3, 4))) is not None:
+                colors += [(m, COLOR_PROPERTIES[prop], v) for m in mats]
+        out[name] = ExpressionRules(bool(g.get("isBinary", False)), colors=tuple(colors), textures=tuple(textures))
     return out
 
 

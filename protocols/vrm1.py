@@ -3,7 +3,7 @@ normalized space (+Y up, faces +Z, metres), so its space conversions are the ide
 
 Expressions: ``expressions.preset`` (keys are VRM 1.0 preset names) and ``expressions.custom`` (keys
 are the avatar's own names), each with ``morphTargetBinds`` (node, index, weight 0–1) and
-``isBinary``, ``overrideBlink/LookAt/Mouth`` and ``materialColorBinds`` (read for the bake:
+``isBinary``, ``overrideBlink/LookAt/Mouth``, ``materialColorBinds`` and ``textureTransformBinds`` (read for the bake:
 :func:`expression_rules`). lookAt: ``type`` ``bone`` | ``expression`` with ``rangeMapHorizontalInner/Outer``,
 ``rangeMapVerticalDown/Up`` (``inputMaxValue`` degrees, ``outputScale`` degrees or weight) and
 ``offsetFromHeadBone``; missing values take three-vrm's defaults (VRMLookAtLoaderPlugin): 90° in,
@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 
 from posebridge.core.face_expressions import ExpressionTarget, LookAtSpec, perfect_sync_names
-from posebridge.protocols.vrm_version import (ColorBind, ExpressionRules, VrmExpressionsError, VrmVersion, number,
-                                              range_map)
+from posebridge.protocols.vrm_version import (ColorBind, ExpressionRules, TextureBind, VrmExpressionsError, VrmVersion,
+                                              number, numbers, range_map)
 
 EXTENSION = "VRMC_vrm"
 
@@ -88,17 +88,33 @@ def _colors(e: dict, materials: int) -> tuple[ColorBind, ...]:
     """``materialColorBinds`` that name a material the file has, a known type and 3–4 numbers."""
     out = []
     for b in e.get("materialColorBinds") or []:
-        if not isinstance(b, dict):
-            continue
-        m, kind, v = b.get("material"), b.get("type"), b.get("targetValue")
-        if (isinstance(m, int) and 0 <= m < materials and kind in COLOR_TYPES and isinstance(v, list)
-                and len(v) in (3, 4) and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
-            out.append((m, kind, tuple(float(x) for x in v)))
+        if isinstance(b, dict) and _material(b, materials) and b.get("type") in COLOR_TYPES:
+            v = numbers(b.get("targetValue"), (3, 4))
+            if v is not None:
+                out.append((b["material"], b["type"], v))
     return tuple(out)
 
 
+def _textures(e: dict, materials: int) -> tuple[TextureBind, ...]:
+    """``textureTransformBinds`` that name a material the file has (scale [1, 1], offset [0, 0]
+    when absent, as three-vrm reads them)."""
+    out = []
+    for b in e.get("textureTransformBinds") or []:
+        if isinstance(b, dict) and _material(b, materials):
+            scale, offset = numbers(b.get("scale", [1.0, 1.0]), (2,)), numbers(b.get("offset", [0.0, 0.0]), (2,))
+            if scale is not None and offset is not None:
+                out.append((b["material"], scale, offset))
+    return tuple(out)
+
+
+def _material(b: dict, materials: int) -> bool:
+    m = b.get("material")
+    return isinstance(m, int) and not isinstance(m, bool) and 0 <= m < materials
+
+
 def expression_rules(gltf: dict) -> dict[str, ExpressionRules]:
-    """Each expression's ``isBinary``, ``overrideBlink``/``LookAt``/``Mouth`` and material color binds."""
+    """Each expression's ``isBinary``, ``overrideBlink``/``LookAt``/``Mouth`` and material color and
+    texture transform binds."""
     materials = len(gltf.get("materials", []))
 
     def override(e: dict, key: str) -> str:
@@ -106,7 +122,8 @@ def expression_rules(gltf: dict) -> dict[str, ExpressionRules]:
         return v if v in OVERRIDES else "none"
 
     return {name: ExpressionRules(bool(e.get("isBinary", False)), override(e, "overrideBlink"),
-                                  override(e, "overrideLookAt"), override(e, "overrideMouth"), _colors(e, materials))
+                                  override(e, "overrideLookAt"), override(e, "overrideMouth"), _colors(e, materials),
+                                  _textures(e, materials))
             for name, e in _groups(gltf["extensions"][EXTENSION]).items() if isinstance(e, dict)}
 
 

@@ -24,9 +24,11 @@ Material color binds (VRM 1.0 ``materialColorBinds`` of type ``color`` / ``emiss
 ``materialValues`` ``_Color`` / ``_EmissionColor`` on the materials of that name) animate the
 material's ``pbrMetallicRoughness.baseColorFactor`` (RGBA; alpha 1 when a target gives 3 numbers)
 / ``emissiveFactor`` through KHR_animation_pointer: rest + Σ shown weight × (target − rest), as
-three-vrm's VRMExpressionMaterialColorBind, clipped to [0, 1]. MToon's shade, matcap, rim and
-outline colors and texture transform binds (``_MainTex_ST``) are not baked: no core glTF property
-holds them.
+three-vrm's VRMExpressionMaterialColorBind, clipped to [0, 1]. Texture transform binds (VRM 1.0
+``textureTransformBinds``, VRM 0.x ``_MainTex_ST``) move the scale and offset of the material's
+base color and emissive textures' KHR_texture_transform the same way (added, as the identity, to a
+texture that has none). MToon's shade, matcap, rim and outline colors and its own textures are not
+baked: no core glTF property holds them.
 
 The gaze: for an avatar whose lookAt is ``bone`` type, the poses' ``look_at`` turns its eye bone
 nodes (those it has) through its own range maps (``core.face_expressions.eye_rotations``, as the
@@ -86,27 +88,54 @@ def _morph_channels(gltf: dict, tracks: Tracks, shown: dict[str, np.ndarray]
 #: shade, matcap, rim and outline colors live in VRMC_materials_mtoon.
 COLOR_POINTERS = {"color": ("/pbrMetallicRoughness/baseColorFactor", (1.0, 1.0, 1.0, 1.0)),
                   "emissionColor": ("/emissiveFactor", (0.0, 0.0, 0.0))}
+#: The texture slots a texture transform bind moves (three-vrm's ``map`` and ``emissiveMap``), as
+#: JSON pointers after ``/materials/{i}``.
+TEXTURE_SLOTS = ("/pbrMetallicRoughness/baseColorTexture", "/emissiveTexture")
+TEXTURE_TRANSFORM = "KHR_texture_transform"
 
 
-def _color_channels(gltf: dict, tracks: Tracks, shown: dict[str, np.ndarray], rules: dict[str, ExpressionRules]
-                    ) -> list[tuple[None, str, np.ndarray, np.ndarray]]:
-    """KHR_animation_pointer channels (None, pointer, times, (N, 3|4) values) for the material
-    colors the shown expression weights reach (see the module docstring)."""
+def _at(obj: dict, pointer: str):
+    """The value at a JSON pointer (no escapes: our pointers have none) below ``obj``, or None."""
+    for key in pointer.strip("/").split("/"):
+        obj = obj.get(key) if isinstance(obj, dict) else None
+    return obj
+
+
+def _material_channels(gltf: dict, tracks: Tracks, shown: dict[str, np.ndarray],
+                       rules: dict[str, ExpressionRules]) -> list[tuple[None, str, np.ndarray, np.ndarray]]:
+    """KHR_animation_pointer channels (None, pointer, times, (N, k) values) for the material colors
+    and texture transforms the shown expression weights reach (see the module docstring). A
+    texture slot that a transform bind moves gets a KHR_texture_transform (identity when it had
+    none), so that the pointer names a property the file has."""
     per_pointer: dict[str, np.ndarray] = {}
+
+    def add(pointer: str, rest, goal, w: np.ndarray) -> None:
+        # three-vrm's material binds: rest + Σ weight · (target − rest).
+        rest = np.asarray(rest, dtype=np.float64)
+        acc = per_pointer.setdefault(pointer, np.tile(rest, (len(w), 1)))
+        acc += w[:, None] * (np.asarray(goal, dtype=np.float64) - rest)
+
     for name, w in shown.items():
         for material, kind, target in rules[name].colors:
-            if kind not in COLOR_POINTERS:
-                continue
-            suffix, default = COLOR_POINTERS[kind]
-            pointer = f"/materials/{material}{suffix}"
+            if kind in COLOR_POINTERS:
+                suffix, default = COLOR_POINTERS[kind]
+                rest = _at(gltf["materials"][material], suffix) or default
+                add(f"/materials/{material}{suffix}", rest, (*target, 1.0)[:len(rest)], w)   # alpha 1 unless given
+        for material, scale, offset in rules[name].textures:
             m = gltf["materials"][material]
-            rest = np.asarray((m.get("pbrMetallicRoughness") or {}).get("baseColorFactor", default) if kind == "color"
-                              else m.get("emissiveFactor", default), dtype=np.float64)
-            # three-vrm's material color bind: rest + weight · (target − rest); alpha 1 when not given.
-            goal = np.asarray((*target, 1.0)[:len(rest)])
-            acc = per_pointer.setdefault(pointer, np.tile(rest, (len(w), 1)))
-            acc += w[:, None] * (goal - rest)
-    return [(None, p, tracks.times, np.clip(acc, 0.0, 1.0)) for p, acc in sorted(per_pointer.items())]
+            for slot in TEXTURE_SLOTS:
+                info = _at(m, slot)
+                if not isinstance(info, dict):
+                    continue
+                tt = info.setdefault("extensions", {}).setdefault(TEXTURE_TRANSFORM, {})
+                base = f"/materials/{material}{slot}/extensions/{TEXTURE_TRANSFORM}"
+                add(f"{base}/scale", tt.get("scale", (1.0, 1.0)), scale, w)
+                add(f"{base}/offset", tt.get("offset", (0.0, 0.0)), offset, w)
+                if TEXTURE_TRANSFORM not in gltf.setdefault("extensionsUsed", []):
+                    gltf["extensionsUsed"].append(TEXTURE_TRANSFORM)
+    # Colors stay in glTF's [0, 1]; UV scales and offsets have no bounds.
+    return [(None, p, tracks.times, acc if TEXTURE_TRANSFORM in p else np.clip(acc, 0.0, 1.0))
+            for p, acc in sorted(per_pointer.items())]
 
 
 def _eye_rotations(avatar: Avatar, tracks: Tracks) -> tuple[tuple[str, ...], np.ndarray]:
@@ -157,7 +186,7 @@ def bake(avatar: Avatar, poses: list[Pose], fps: float | None = None):
     buf = BufferBuilder(gltf, bytearray(avatar.glb.bin))
     add_animation(buf, tracks, {i: int(node) for i, node in enumerate(nodes_idx)}, raw,
                   int(nodes_idx[h]), hips, None, None, ANIMATION_NAME,
-                  _morph_channels(gltf, tracks, shown) + _color_channels(gltf, tracks, shown, rules))
+                  _morph_channels(gltf, tracks, shown) + _material_channels(gltf, tracks, shown, rules))
     out = buf.finish()
     # finish() writes a fresh buffers list: keep buffer 0's other keys and any further buffers.
     if buffers:

@@ -27,19 +27,24 @@ Bind = tuple[int, int, float]
 #: A material color bind: (glTF material index, three-vrm's type — ``color`` | ``emissionColor`` |
 #: ``shadeColor`` | ``matcapColor`` | ``rimColor`` | ``outlineColor`` —, target RGBA or RGB, linear).
 ColorBind = tuple[int, str, tuple[float, ...]]
+#: A texture transform bind: (glTF material index, target scale (u, v), target offset (u, v)), in
+#: KHR_texture_transform's terms (glTF UVs, origin top left).
+TextureBind = tuple[int, tuple[float, float], tuple[float, float]]
 
 
 @dataclass(frozen=True)
 class ExpressionRules:
     """How an expression's weight is shown (VRMC_vrm-1.0 expressions.md): ``is_binary`` (shown 1
     above 0.5, else 0); ``override_blink``/``_look_at``/``_mouth``: ``none`` | ``block`` | ``blend``
-    (VRM 0.x has no override rules: ``none``); ``colors``: its material color binds."""
+    (VRM 0.x has no override rules: ``none``); ``colors``, ``textures``: its material color and
+    texture transform binds."""
 
     is_binary: bool = False
     override_blink: str = "none"
     override_look_at: str = "none"
     override_mouth: str = "none"
     colors: tuple[ColorBind, ...] = ()
+    textures: tuple[TextureBind, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -68,6 +73,14 @@ class VrmVersion:
     to_normalized_position: Callable[[np.ndarray], np.ndarray]
     from_normalized_position: Callable[[np.ndarray], np.ndarray]
     from_normalized_rotation: Callable[[np.ndarray], np.ndarray]
+
+
+def numbers(v, sizes: tuple[int, ...]) -> tuple[float, ...] | None:
+    """``v`` as a tuple of floats when it is a list of one of ``sizes`` numbers, else None."""
+    if isinstance(v, list) and len(v) in sizes and all(
+            isinstance(x, (int, float)) and not isinstance(x, bool) and x == x for x in v):
+        return tuple(float(x) for x in v)
+    return None
 
 
 def number(v, default: float, what: str) -> float:

@@ -1,11 +1,12 @@
 """The baked ``.vrm`` shows the expressions as a VRM player would (issue 16): isBinary and VRM 1.0's
 overrideBlink/LookAt/Mouth rules (VRMC_vrm-1.0 expressions.md, as three-vrm's VRMExpressionManager
-applies them) in the morph weights, and the material color binds (VRM 1.0 ``materialColorBinds``,
-VRM 0.x ``materialValues``) as KHR_animation_pointer channels on the materials' glTF colors.
+applies them) in the morph weights, and the material color and texture transform binds (VRM 1.0
+``materialColorBinds``/``textureTransformBinds``, VRM 0.x ``materialValues``) as
+KHR_animation_pointer channels on the materials' glTF colors and KHR_texture_transform.
 
 The avatars are the fixture avatars with a face of known morph binds (``anim_helpers.face_avatar``:
 targets blink, aa, blinkLeft, eyeBlinkLeft) and rules added here. Each file passes the Khronos
-validator; three.js's AnimationMixer (with Needle's KHR_animation_pointer plugin for the colors)
+validator; three.js's AnimationMixer (with Needle's KHR_animation_pointer plugin for the materials)
 plays it at the key times, and what it shows is compared with values worked out by hand from the
 spec's rules (each frame's sum is written out in its comment).
 """
@@ -60,7 +61,8 @@ def _vrm1_rules(gl: dict) -> None:
     pre["blinkLeft"]["isBinary"] = True
     pre.setdefault("happy", {}).update(overrideBlink="blend", materialColorBinds=[
         {"material": 0, "type": "color", "targetValue": [1.0, 0.0, 0.0, 1.0]},
-        {"material": 99, "type": "color", "targetValue": [0.0, 0.0, 0.0, 1.0]}])   # no such material: left out
+        {"material": 99, "type": "color", "targetValue": [0.0, 0.0, 0.0, 1.0]}],   # no such material: left out
+        textureTransformBinds=[{"material": 1, "scale": [2.0, 2.0], "offset": [0.5, 0.25]}])
     pre.setdefault("relaxed", {}).update(overrideBlink="blend")
     pre.setdefault("surprised", {}).update(isBinary=True, overrideBlink="block")
     pre.setdefault("angry", {}).update(overrideMouth="block", materialColorBinds=[
@@ -100,14 +102,22 @@ def test_vrm1_bake_shows_override_rules_binary_and_material_colors(tmp_path):
     assert "KHR_animation_pointer" in gl["extensionsUsed"] and "KHR_animation_pointer" not in gl.get("extensionsRequired", [])
     pointers = [c["target"]["extensions"]["KHR_animation_pointer"]["pointer"]
                 for c in gl["animations"][-1]["channels"] if c["target"]["path"] == "pointer"]
-    assert pointers == ["/materials/0/pbrMetallicRoughness/baseColorFactor"]
+    tt = "/materials/1/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform"
+    assert pointers == ["/materials/0/pbrMetallicRoughness/baseColorFactor", f"{tt}/offset", f"{tt}/scale"]
+    assert gl["materials"][1]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] == {"KHR_texture_transform": {}}
+    assert "KHR_texture_transform" in gl["extensionsUsed"]
     r = _play(baked, len(VRM1_FRAMES))
     face = np.array(r["morphs"]["Face"])
     want = np.array([f[1:4] for f in VRM1_FRAMES])
     np.testing.assert_allclose(face[:, [T["blink"], T["aa"], T["blinkLeft"]]], want, atol=1e-6)
     np.testing.assert_allclose(r["colors"]["0"]["baseColor"], [f[4] for f in VRM1_FRAMES], atol=1e-6)
-    for other in ("1", "2"):          # materials no expression binds keep their color
+    # happy's texture transform on material 1: scale 1 + h·(2 − 1), offset h·(0.5, 0.25)
+    happy = np.array([f[0].get("happy", 0.0) for f in VRM1_FRAMES])
+    np.testing.assert_allclose(r["colors"]["1"]["map"], np.column_stack([1 + happy, 1 + happy, 0.5 * happy, 0.25 * happy]),
+                               atol=1e-6)
+    for other in ("1", "2"):          # materials no color binds reach keep their color
         assert r["colors"][other]["baseColor"] == [r["colors"][other]["baseColor"][0]] * len(VRM1_FRAMES)
+    assert r["colors"]["2"]["map"] == [[1, 1, 0, 0]] * len(VRM1_FRAMES)
 
 
 # ---------------------------------------------------------------- VRM 0.x: isBinary and materialValues
@@ -144,6 +154,12 @@ def test_vrm0_bake_shows_binary_groups_and_material_values(tmp_path):
     baked = tmp_path / "baked.vrm"
     write_baked_vrm(baked, load_avatar(avatar), _poses(avatar, [f[0] for f in VRM0_FRAMES]))
     assert_valid(validate(baked), ("INVALID_EXTENSION_NAME_FORMAT",))   # VRM 0.x's "VRM" itself
+    gl = read_glb(baked).json
+    pointers = [c["target"]["extensions"]["KHR_animation_pointer"]["pointer"]
+                for c in gl["animations"][-1]["channels"] if c["target"]["path"] == "pointer"]
+    # _MainTex_ST moves no texture here: Unlit_Linear_0_5 has none
+    assert pointers == [f"/materials/{emission}/emissiveFactor", f"/materials/{unlit}/pbrMetallicRoughness/baseColorFactor"]
+    assert "KHR_texture_transform" not in gl["extensionsUsed"]
     r = _play(baked, len(VRM0_FRAMES))
     face = np.array(r["morphs"]["Face"])
     np.testing.assert_allclose(face[:, [T["blink"], T["aa"]]], [f[1:3] for f in VRM0_FRAMES], atol=1e-6)
@@ -176,7 +192,8 @@ def test_shown_weights_follow_three_vrm_for_every_group():
 def test_expression_rules_read_both_versions(tmp_path):
     a1 = read_glb(_edit(face_avatar(VRM1_AVATAR, tmp_path / "f1.vrm"), tmp_path / "r1.vrm", _vrm1_rules)).json
     r1 = expression_rules(a1)
-    assert r1["happy"] == ExpressionRules(override_blink="blend", colors=((0, "color", (1.0, 0.0, 0.0, 1.0)),))
+    assert r1["happy"] == ExpressionRules(override_blink="blend", colors=((0, "color", (1.0, 0.0, 0.0, 1.0)),),
+                                          textures=((1, (2.0, 2.0), (0.5, 0.25)),))
     assert r1["surprised"] == ExpressionRules(is_binary=True, override_blink="block")
     assert r1["blinkLeft"].is_binary and r1["blink"] == ExpressionRules()
     a0 = read_glb(_edit(face_avatar(VRM0_AVATAR, tmp_path / "f0.vrm"), tmp_path / "r0.vrm", _vrm0_rules)).json
@@ -184,6 +201,8 @@ def test_expression_rules_read_both_versions(tmp_path):
     r0 = expression_rules(a0)
     assert r0["happy"] == ExpressionRules(is_binary=True, colors=(
         (mats.index("Standard_Emission_0_5"), "emissionColor", (1.0, 0.0, 0.0, 1.0)),
-        (mats.index("Unlit_Linear_0_5"), "color", (0.0, 1.0, 0.0, 1.0))))
+        (mats.index("Unlit_Linear_0_5"), "color", (0.0, 1.0, 0.0, 1.0))),
+        # _MainTex_ST (2, 2, 0, 0): Unity's bottom-left offset 0 → glTF's top-left 1 − 0 − 2
+        textures=((mats.index("Unlit_Linear_0_5"), (2.0, 2.0), (0.0, -1.0)),))
     assert r0["aa"] == ExpressionRules(is_binary=True)
 

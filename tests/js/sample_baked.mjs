@@ -8,7 +8,8 @@
 // VRMHumanoidRig.update(). Rotations and positions are in the model's own glTF space (VRM 0.x: −Z
 // facing). Prints JSON: {metaVersion, warnings, animations, bones: {name: [[x,y,z,w]...]},
 // hipsWorld: [[x,y,z]...], morphs: {mesh name: [[influence per morph target] per time]},
-// colors: {glTF material index: {baseColor: [[r,g,b,opacity]...], emissive: [[r,g,b] | null...]}}}.
+// colors: {glTF material index: {baseColor: [[r,g,b,opacity]...], emissive: [[r,g,b] | null...],
+// map: [[repeat u, v, offset u, v] | null...] (the base color texture's transform)}}}.
 // KHR_animation_pointer channels (material colors) play through Needle's plugin (lib.mjs).
 import { loadFile, parseArgs, quatArray, vecArray, warnings, THREE } from './lib.mjs';
 
@@ -52,7 +53,7 @@ vrm.scene.traverse((o) => {
     if (i !== undefined && !materials.has(i)) materials.set(i, m);
   }
 });
-const colors = Object.fromEntries([...materials.keys()].map((i) => [i, { baseColor: [], emissive: [] }]));
+const colors = Object.fromEntries([...materials.keys()].map((i) => [i, { baseColor: [], emissive: [], map: [] }]));
 const q = new THREE.Quaternion();
 const p = new THREE.Vector3();
 for (const t of args.times ?? [0]) {
@@ -69,6 +70,7 @@ for (const t of args.times ?? [0]) {
   for (const [i, m] of materials) {
     colors[i].baseColor.push([m.color.r, m.color.g, m.color.b, m.opacity].map((v) => Number(v.toFixed(7))));
     colors[i].emissive.push(m.emissive ? [m.emissive.r, m.emissive.g, m.emissive.b].map((v) => Number(v.toFixed(7))) : null);
+    colors[i].map.push(m.map ? [m.map.repeat.x, m.map.repeat.y, m.map.offset.x, m.map.offset.y].map((v) => Number(v.toFixed(7))) : null);
   }
 }
 console.log(JSON.stringify({
