@@ -50,6 +50,7 @@ from posebridge.protocols.glb import BufferBuilder, check_layout
 from posebridge.protocols.tracks import Tracks, add_animation, pose_tracks
 from posebridge.protocols.vrm import Avatar
 from posebridge.protocols.vrm_expressions import ExpressionRules, expression_binds, expression_rules, shown_weights
+from posebridge.protocols.vrm_version import numbers
 
 ANIMATION_NAME = "posebridge"
 
@@ -119,18 +120,20 @@ def _material_channels(gltf: dict, tracks: Tracks, shown: dict[str, np.ndarray],
         for material, kind, target in rules[name].colors:
             if kind in COLOR_POINTERS:
                 suffix, default = COLOR_POINTERS[kind]
-                rest = _at(gltf["materials"][material], suffix) or default
+                rest = numbers(_at(gltf["materials"][material], suffix), (len(default),)) or default
                 add(f"/materials/{material}{suffix}", rest, (*target, 1.0)[:len(rest)], w)   # alpha 1 unless given
         for material, scale, offset in rules[name].textures:
             m = gltf["materials"][material]
             for slot in TEXTURE_SLOTS:
                 info = _at(m, slot)
-                if not isinstance(info, dict):
+                if not isinstance(info, dict) or not isinstance(info.setdefault("extensions", {}), dict):
                     continue
-                tt = info.setdefault("extensions", {}).setdefault(TEXTURE_TRANSFORM, {})
+                tt = info["extensions"].setdefault(TEXTURE_TRANSFORM, {})
+                if not isinstance(tt, dict):
+                    continue
                 base = f"/materials/{material}{slot}/extensions/{TEXTURE_TRANSFORM}"
-                add(f"{base}/scale", tt.get("scale", (1.0, 1.0)), scale, w)
-                add(f"{base}/offset", tt.get("offset", (0.0, 0.0)), offset, w)
+                add(f"{base}/scale", numbers(tt.get("scale"), (2,)) or (1.0, 1.0), scale, w)
+                add(f"{base}/offset", numbers(tt.get("offset"), (2,)) or (0.0, 0.0), offset, w)
                 if TEXTURE_TRANSFORM not in gltf.setdefault("extensionsUsed", []):
                     gltf["extensionsUsed"].append(TEXTURE_TRANSFORM)
     # Colors stay in glTF's [0, 1]; UV scales and offsets have no bounds.

@@ -66,7 +66,11 @@ def _vrm1_rules(gl: dict) -> None:
     pre.setdefault("relaxed", {}).update(overrideBlink="blend")
     pre.setdefault("surprised", {}).update(isBinary=True, overrideBlink="block")
     pre.setdefault("angry", {}).update(overrideMouth="block", materialColorBinds=[
-        {"material": 0, "type": "color", "targetValue": [0.0, 0.0, 1.0, 0.5]}])
+        {"material": 0, "type": "color", "targetValue": [0.0, 0.0, 1.0, 0.5]}],
+        textureTransformBinds=[{"material": 2}])        # back to the identity from material 2's own transform
+    gl["materials"][2]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+        "KHR_texture_transform": {"offset": [0.1, 0.0], "scale": [2.0, 1.0]}}
+    gl.setdefault("extensionsUsed", []).append("KHR_texture_transform")
 
 
 #: (weights set, expected blink, aa, blinkLeft shown, material 0's base color RGBA).
@@ -103,7 +107,9 @@ def test_vrm1_bake_shows_override_rules_binary_and_material_colors(tmp_path):
     pointers = [c["target"]["extensions"]["KHR_animation_pointer"]["pointer"]
                 for c in gl["animations"][-1]["channels"] if c["target"]["path"] == "pointer"]
     tt = "/materials/1/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform"
-    assert pointers == ["/materials/0/pbrMetallicRoughness/baseColorFactor", f"{tt}/offset", f"{tt}/scale"]
+    tt2 = tt.replace("/materials/1/", "/materials/2/")
+    assert pointers == ["/materials/0/pbrMetallicRoughness/baseColorFactor", f"{tt}/offset", f"{tt}/scale",
+                        f"{tt2}/offset", f"{tt2}/scale"]
     assert gl["materials"][1]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] == {"KHR_texture_transform": {}}
     assert "KHR_texture_transform" in gl["extensionsUsed"]
     r = _play(baked, len(VRM1_FRAMES))
@@ -117,7 +123,10 @@ def test_vrm1_bake_shows_override_rules_binary_and_material_colors(tmp_path):
                                atol=1e-6)
     for other in ("1", "2"):          # materials no color binds reach keep their color
         assert r["colors"][other]["baseColor"] == [r["colors"][other]["baseColor"][0]] * len(VRM1_FRAMES)
-    assert r["colors"]["2"]["map"] == [[1, 1, 0, 0]] * len(VRM1_FRAMES)
+    # angry's on material 2, from its own (2, 1) scale and (0.1, 0) offset: 2 − a, 1; 0.1 − 0.1·a, 0
+    angry = np.array([f[0].get("angry", 0.0) for f in VRM1_FRAMES])
+    np.testing.assert_allclose(r["colors"]["2"]["map"], np.column_stack([2 - angry, np.ones_like(angry),
+                                                                         0.1 - 0.1 * angry, 0 * angry]), atol=1e-6)
 
 
 # ---------------------------------------------------------------- VRM 0.x: isBinary and materialValues
@@ -196,6 +205,18 @@ def test_expression_rules_read_both_versions(tmp_path):
                                           textures=((1, (2.0, 2.0), (0.5, 0.25)),))
     assert r1["surprised"] == ExpressionRules(is_binary=True, override_blink="block")
     assert r1["blinkLeft"].is_binary and r1["blink"] == ExpressionRules()
+    # Values outside the spec are shown as three-vrm shows them: an unknown override acts as none,
+    # a bind without a material the file has or with a bad target is left out.
+    def odd(gl):
+        _vrm1_rules(gl)
+        sad = gl["extensions"]["VRMC_vrm"]["expressions"]["preset"].setdefault("sad", {})
+        sad.update(overrideMouth="sometimes", isBinary=1, materialColorBinds=[
+            {"material": 0, "type": "glow", "targetValue": [1, 1, 1, 1]},
+            {"material": 0, "type": "color", "targetValue": [1, "red", 1]},
+            {"material": True, "type": "color", "targetValue": [1, 1, 1]}],
+            textureTransformBinds=[{"material": 0, "scale": [1, 2, 3]}, {"material": 2, "offset": [0.1, 0.2]}])
+    r = expression_rules(read_glb(_edit(face_avatar(VRM1_AVATAR, tmp_path / "f2.vrm"), tmp_path / "r2.vrm", odd)).json)
+    assert r["sad"] == ExpressionRules(is_binary=True, textures=((2, (1.0, 1.0), (0.1, 0.2)),))
     a0 = read_glb(_edit(face_avatar(VRM0_AVATAR, tmp_path / "f0.vrm"), tmp_path / "r0.vrm", _vrm0_rules)).json
     mats = [m["name"] for m in a0["materials"]]
     r0 = expression_rules(a0)
