@@ -1,7 +1,9 @@
 """``run --record PATH`` sinks, chosen by suffix (CONTRACT.md).
 
 - ``.landmarks.jsonl``: the landmark frames the solver consumed (MediaPipe world/image frames),
-  appended and flushed per frame by :class:`protocols.landmarks_file.LandmarkJournal`.
+  appended and flushed per frame by :class:`protocols.landmarks_file.LandmarkJournal`. A new one
+  is created with its first frame (its header holds that frame's size): a run stopped, killed or
+  crashed before any frame leaves no file (and a file ``--overwrite`` would replace as it was).
 - ``.pose.jsonl``: every solved pose (VRM1 normalized), flushed per frame by
   :class:`protocols.pose_file.PoseJournal`. ``kill -9`` loses at most the frame in flight.
   With ``append``, both add to an existing journal: the new frames' ``t`` continue one frame
@@ -92,6 +94,11 @@ class _JournalRecorder:
     def write_pose(self, pose: Pose) -> None:
         pass
 
+    @property
+    def written(self) -> bool:
+        """Whether the recording's file is there: created, replaced or appended to."""
+        return self._j.opened
+
     def close(self) -> None:
         self._j.close()
 
@@ -100,7 +107,7 @@ class LandmarkRecorder(_JournalRecorder):
     wants_landmarks = True
 
     def __init__(self, path: str | os.PathLike, header: LandmarkHeader, append: bool = False, step: float = 1 / 30):
-        super().__init__(path, lambda p: LandmarkJournal(p, header, append), step)
+        super().__init__(path, lambda p: LandmarkJournal(p, header, append, keep_empty=False), step)
 
     def write_landmarks(self, frame: LandmarkFrame) -> None:
         if self._resume is not None:
@@ -134,6 +141,7 @@ class AnimationRecorder:
         self.path = Path(path)
         self._write = write
         self.poses: list[Pose] = []
+        self.written = False   # whether close() wrote the file
         parent = self.path.parent
         if not parent.is_dir():
             raise RecorderError(f"cannot record {path}: no folder {parent}")
@@ -150,6 +158,7 @@ class AnimationRecorder:
         poses, self.poses = self.poses, []     # written once, even if close() is called again
         if poses:
             self._write(self.path, poses)
+            self.written = True
 
 
 def make_recorders(paths: list[str], *, skeleton: Skeleton, avatar, avatar_label: str, mirror: bool,

@@ -345,7 +345,7 @@ def run_main(args: argparse.Namespace) -> int:
     if receiver is not None:
         print(f"posebridge: VMC in on {receiver.address}: {receiver.stats().summary()}", flush=True)
     for r in recorders:
-        if r.path.exists():
+        if r.written:   # a landmark journal that got no frame made no file; an --overwrite target stays
             print(f"posebridge: {'appended to' if r.appended else 'recorded'} {r.path}", flush=True)
     for line in result.recorder_errors:
         print(f"posebridge: error: {line}", file=sys.stderr)

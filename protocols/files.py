@@ -11,7 +11,8 @@ thin wrappers over this module. What it guarantees:
   target, written, fsynced and renamed over it once: the path holds either its old content or the
   complete new file, and no temporary file is left behind, whatever fails.
 - Writing as the data comes: :func:`write_new` (a bulk file; the caller picks a temporary name
-  when it must be atomic) and :func:`open_journal` (a journal, new or appended to).
+  when it must be atomic) and :func:`open_journal` (a journal, new or appended to), which a writer
+  may open only once it has a line to write, having checked the path with :func:`probe_writable`.
 
 Every refusal to read is a :class:`~posebridge.protocols.FormatError` whose text is one line;
 write failures are the OSError the system gave (the caller names the flag).
@@ -145,14 +146,36 @@ def write_new(path: str | os.PathLike, chunks: Iterable[bytes]) -> None:
             fh.write(chunk)
 
 
-def open_journal(path: str | os.PathLike, keep: int | None = None) -> IO[str]:
+def open_journal(path: str | os.PathLike, keep: int | None = None, *, exclusive: bool = False) -> IO[str]:
     """A journal opened for writing UTF-8 text (its folder made if missing). ``keep`` None: a new
-    file (an existing one is replaced). ``keep`` a byte count: appended to, after cutting the file
-    to its first ``keep`` bytes (a crashed writer's unreadable last line)."""
+    file (an existing one is replaced; with ``exclusive``, FileExistsError instead: a file that
+    appeared since :func:`probe_writable` said there was none is not ours to replace). ``keep`` a
+    byte count: appended to, after cutting the file to its first ``keep`` bytes (a crashed
+    writer's unreadable last line)."""
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
     if keep is None:
-        return open(p, "w", encoding="utf-8")
+        return open(p, "x" if exclusive else "w", encoding="utf-8")
     if keep < os.stat(p).st_size:
         os.truncate(p, keep)
     return open(p, "a", encoding="utf-8")
+
+
+def probe_writable(path: str | os.PathLike) -> bool:
+    """Check that ``path`` can be written as a new file, changing nothing there: raises the OSError
+    that opening it for writing would (its folder is made if missing, as :func:`open_journal`
+    makes it). True when a file is there already (opened to append to, nothing written); False
+    when none is (the probe's own empty file is removed at once). A writer that creates its file
+    only once it has something to write checks with this first, so that a run stopped, killed or
+    crashed before then leaves the path as it was."""
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    flags = os.O_WRONLY | getattr(os, "O_CLOEXEC", 0) | getattr(os, "O_NONBLOCK", 0)
+    try:
+        fd = os.open(p, flags | os.O_CREAT | os.O_EXCL, 0o666)
+    except FileExistsError:
+        os.close(os.open(p, flags | os.O_APPEND))
+        return True
+    os.close(fd)
+    p.unlink()
+    return False

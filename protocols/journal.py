@@ -16,7 +16,8 @@ from pathlib import Path
 from typing import IO, Iterator
 
 from posebridge.protocols import FormatError
-from posebridge.protocols.files import MAX_LINE, LineTooLong, open_journal, open_regular, read_line, size_if_file
+from posebridge.protocols.files import (MAX_LINE, LineTooLong, open_journal, open_regular, probe_writable, read_line,
+                                        size_if_file)
 
 
 def json_line(obj: dict) -> str:
@@ -152,19 +153,36 @@ class JsonlJournal:
     ``append=True`` with a journal already at ``path``: its header stays and new lines follow its
     last one (:attr:`appended_to` describes what was there). The existing header must agree with
     ``header`` on ``format``, ``version`` and the keys in :attr:`MATCH`, else FormatError.
+
+    A new journal is created with its header at once, or, with ``defer_header`` or without
+    ``keep_empty``, only with its first frame: until then the path is as it was (no file, or the
+    file it replaces untouched), so that a stop, a crash or ``kill -9`` before any frame leaves no
+    empty file; whether it can be written is checked at once all the same (OSError, as opening
+    would give: ``files.probe_writable``).
     """
 
     #: Header keys whose values must agree for frames to be appended to an existing journal.
     MATCH: tuple[str, ...] = ()
 
-    def __init__(self, path: str | os.PathLike, header: dict, append: bool = False, *, defer_header: bool = False):
+    def __init__(self, path: str | os.PathLike, header: dict, append: bool = False, *, defer_header: bool = False,
+                 keep_empty: bool = True):
         """``defer_header``: a new journal's header line waits for the first :meth:`write_obj`
         (or :meth:`close`), so that a subclass can complete it from the first frame
-        (:attr:`pending_header`); the file is created (or emptied) now all the same."""
+        (:attr:`pending_header`). ``keep_empty``: a new journal closed without a frame is its
+        header alone (a converter's output); False: no file at all (``run --record``: a run that
+        got no frame recorded nothing)."""
         self.path = Path(path)
         self.appended_to: JournalEnd | None = None
         #: A new journal's header not written yet (``defer_header``); None once it is.
         self.pending_header: dict | None = None
+        self._fh: IO[str] | None = None
+        # A new journal not created yet: its header, and whether a file was at the path (replaced
+        # then; else one that appears meanwhile is not ours to replace).
+        self._unwritten: dict | None = None
+        self._existed = False
+        self._keep_empty = keep_empty
+        #: Whether the journal has opened its file (created, replaced or appended to it).
+        self.opened = False
         if append and size_if_file(self.path) > 0:
             end = read_journal_end(self.path)
             for key in ("format", "version", *self.MATCH):
@@ -172,31 +190,45 @@ class JsonlJournal:
                     raise FormatError(f"{self.path}: cannot append: its header has {key} "
                                       f"{end.header.get(key)!r}, this recording {header.get(key)!r}; "
                                       f"record to another file")
-            self._fh: IO[str] | None = open_journal(self.path, keep=end.keep)
+            self._fh = open_journal(self.path, keep=end.keep)
             if end.needs_newline:
                 self._fh.write("\n")
             self.appended_to = end
             self._fh.flush()
+            self.opened = True
+        elif defer_header or not keep_empty:
+            self._existed = probe_writable(self.path)
+            self._unwritten = dict(header)
+            if defer_header:
+                self.pending_header = self._unwritten
         else:
             self._fh = open_journal(self.path)
-            if defer_header:
-                self.pending_header = dict(header)
-            else:
-                self.write_obj(header)
+            self.opened = True
+            self.write_obj(header)
+
+    def _create(self) -> str:
+        """Create a new journal's file now; returns its header line, to write with what comes next."""
+        head = self.pending_header if self.pending_header is not None else self._unwritten
+        self._fh = open_journal(self.path, exclusive=not self._existed)
+        self._unwritten = self.pending_header = None
+        self.opened = True
+        return json_line(head)
 
     def write_obj(self, obj: dict) -> None:
-        if self._fh is None:
+        if self._fh is None and self._unwritten is None:
             raise ValueError(f"{self.path}: journal is closed")
-        head, self.pending_header = self.pending_header, None
-        # (a deferred header goes out with the first frame, in the same flush)
-        self._fh.write((json_line(head) if head is not None else "") + json_line(obj))
+        # A new journal's header goes out with its first frame, in the same flush.
+        head = self._create() if self._fh is None else ""
+        self._fh.write(head + json_line(obj))
         self._fh.flush()
 
     def close(self) -> None:
+        if self._unwritten is not None:        # a new journal that got no frame
+            if self._keep_empty:
+                head = self._create()          # its header alone
+                self._fh.write(head)
+            self._unwritten = self.pending_header = None
         if self._fh is not None:
-            if self.pending_header is not None:      # no frame came: the header alone, as ever
-                head, self.pending_header = self.pending_header, None
-                self._fh.write(json_line(head))
             self._fh.close()
             self._fh = None
 

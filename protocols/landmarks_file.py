@@ -729,12 +729,15 @@ class LandmarkJournal(JsonlJournal):
     size is known only once it delivers. Appending frames of another size than an existing
     journal's header states is refused (FormatError, before any of them is written): replayed,
     they would take the file's camera model. A journal without the key takes any frames, as before.
+    ``keep_empty`` False: no file at all when no frame came (``JsonlJournal``; ``run --record``).
     """
 
     MATCH = ("skeleton",)
 
-    def __init__(self, path: str | os.PathLike, header: LandmarkHeader, append: bool = False):
-        super().__init__(path, header.to_json(), append, defer_header=header.image_size is None)
+    def __init__(self, path: str | os.PathLike, header: LandmarkHeader, append: bool = False, *,
+                 keep_empty: bool = True):
+        super().__init__(path, header.to_json(), append, defer_header=header.image_size is None,
+                         keep_empty=keep_empty)
         self._header = header
         end = self.appended_to
         # The size the frames must have (an appended journal's, as stated), and whether checked.
