@@ -3,14 +3,12 @@ waits for the first frame, which holds the frame size, so a stop before it used 
 file, a broken recording). The journal creates its file with its first frame and checks at once that
 it could: Ctrl+C, SIGTERM, ``kill -9`` or a camera that gives up before any frame leave the path as
 it was — no file, or the file ``--overwrite`` would have replaced, byte for byte —, while a run that
-recorded frames keeps them. Real ``posebridge run`` processes with a fake camera (this file's
-FAKE_CAMERA: ``camera:N`` delivers nothing, or the bundled sample's frames as images); the readers'
+recorded frames keeps them. Real ``posebridge run`` processes with a fake camera (one that
+delivers nothing, or test_product_io's, which delivers the bundled sample's frames); the readers'
 error for an empty file is one line and exit 2.
 """
 from __future__ import annotations
 
-import json
-import os
 import signal
 import subprocess
 import sys
@@ -22,60 +20,46 @@ import numpy as np
 import pytest
 
 from posebridge.core.landmarks import LandmarkFrame
-from posebridge.protocols import FormatError
-from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal, read_landmark_file
-from posebridge.recorders import RecorderError, make_recorders
 from posebridge.core.skeleton import default_skeleton
+from posebridge.protocols import FormatError
+from posebridge.protocols.landmarks_file import LandmarkHeader, LandmarkJournal, ReadReport, read_landmark_file
+from posebridge.recorders import RecorderError, make_recorders
 from posebridge.sources import SAMPLE_RECORDING
+from test_product_io import FAKE_CAMERA
 from test_run import EXE, _env, _read_banner
 
 SAMPLE = read_landmark_file(SAMPLE_RECORDING)[1]
 OLD = b'{"an": "earlier recording"}\n'
 
-#: ``posebridge`` with a fake camera. FAKE_CAMERA=none: ``camera:N`` opens and ends at once, every
-#: time it is reopened (a camera that delivers nothing: the run gives up after 5 s, an error);
-#: frames: 30 images a second of 64 x 48 pixels, each mapped to a frame of the bundled sample.
-FAKE_CAMERA = textwrap.dedent("""
-    import os, sys, time
-    import numpy as np
+#: ``posebridge`` with a camera that delivers nothing: ``camera:N`` opens and ends at once, every
+#: time it is reopened (the run gives up after 5 s, an error of the source's).
+NO_FRAMES = textwrap.dedent("""
+    import sys, time
     import posebridge.inference.sources as isrc
     import posebridge.sources as bsrc
-    from posebridge.core.landmarks import LandmarkFrame
-    from posebridge.protocols.landmarks_file import read_landmark_file
 
-    SAMPLE = read_landmark_file(bsrc.SAMPLE_RECORDING)[1]
-
-    def fake_open(spec, fps=None):
-        def frames():
-            if os.environ["FAKE_CAMERA"] == "none":
-                time.sleep(0.05)
-                return
-            t0 = time.monotonic()
-            for i in range(100000):
-                time.sleep(max(0.0, t0 + i / 30 - time.monotonic()))
-                yield time.monotonic() - t0, np.full((48, 64, 3), i % len(SAMPLE), np.uint8)
-        return frames()
-
-    class FakeEstimator:
-        def process(self, image, t):
-            f = SAMPLE[int(image[0, 0, 0])]
-            return LandmarkFrame(t, f.world, f.image, image_size=(image.shape[1], image.shape[0]))
+    class NoEstimator:   # never given an image
         def close(self):
             pass
 
-    isrc.open_frame_source = fake_open
-    bsrc.load_estimator = lambda *a, **k: FakeEstimator()
+    def no_frames(spec, fps=None):
+        time.sleep(0.05)
+        return iter(())
+
+    isrc.open_frame_source = no_frames
+    bsrc.load_estimator = lambda *a, **k: NoEstimator()
     from posebridge.cli import main
     sys.exit(main(sys.argv[1:]))
 """)
 
 
-def _start(tmp_path: Path, camera: str, *args: str) -> subprocess.Popen:
+def _start(tmp_path: Path, frames: bool, *args: str) -> subprocess.Popen:
+    """``run --source camera:0`` with a fake camera: test_product_io's (30 frames a second of the
+    bundled sample) when ``frames``, else :data:`NO_FRAMES`."""
     fake = tmp_path / "fake_camera.py"
-    fake.write_text(FAKE_CAMERA)
-    env = {**_env(), "FAKE_CAMERA": camera}
+    fake.write_text(FAKE_CAMERA if frames else NO_FRAMES)
     return subprocess.Popen([sys.executable, str(fake), "run", "--source", "camera:0", "--no-ws", "--no-vmc",
-                             "--log-interval", "0", *args], cwd=tmp_path, env=env, stdout=subprocess.PIPE,
+                             "--log-interval", "0", *args], cwd=tmp_path, env=_env(), stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, bufsize=1)
 
 
@@ -91,6 +75,13 @@ def _finish(p: subprocess.Popen, sig: int | None) -> tuple[int, str, str]:
     return p.returncode, out, err
 
 
+def _recorder(path: Path, append: bool = False):
+    """``run --record PATH``'s recorder for a camera (no header rate)."""
+    (rec,) = make_recorders([str(path)], skeleton=default_skeleton(), avatar=None, avatar_label="default",
+                            mirror=False, source="camera:0", fps=None, append=append)
+    return rec
+
+
 def _names(folder: Path) -> list[str]:
     return sorted(p.name for p in folder.iterdir() if p.name != "fake_camera.py")
 
@@ -98,7 +89,7 @@ def _names(folder: Path) -> list[str]:
 # ---- real runs -----------------------------------------------------------------------------------
 @pytest.mark.parametrize("how", ["SIGINT", "SIGTERM", "SIGKILL", "the camera gives up"])
 def test_a_run_stopped_before_its_first_frame_leaves_no_journal(tmp_path, how):
-    p = _start(tmp_path, "none", "--record", "x.landmarks.jsonl")
+    p = _start(tmp_path, False, "--record", "x.landmarks.jsonl")
     _read_banner(p)
     time.sleep(1.0)                         # the run is up, its camera delivering nothing
     assert _names(tmp_path) == []           # nothing is created before a frame (kill -9 safe)
@@ -117,7 +108,7 @@ def test_a_run_stopped_before_its_first_frame_leaves_no_journal(tmp_path, how):
 def test_overwrite_and_a_stop_before_the_first_frame_leaves_the_old_file_as_it_was(tmp_path):
     old = tmp_path / "x.landmarks.jsonl"
     old.write_bytes(OLD)
-    p = _start(tmp_path, "none", "--record", "x.landmarks.jsonl", "--overwrite")
+    p = _start(tmp_path, False, "--record", "x.landmarks.jsonl", "--overwrite")
     _read_banner(p)
     time.sleep(1.0)
     code, out, err = _finish(p, signal.SIGINT)
@@ -127,7 +118,7 @@ def test_overwrite_and_a_stop_before_the_first_frame_leaves_the_old_file_as_it_w
 
 
 def test_a_run_that_recorded_frames_keeps_them_after_ctrl_c(tmp_path):
-    p = _start(tmp_path, "frames", "--record", "x.landmarks.jsonl")
+    p = _start(tmp_path, True, "--record", "x.landmarks.jsonl")
     path = tmp_path / "x.landmarks.jsonl"
     end = time.monotonic() + 30
     while not (path.exists() and path.read_text().count("\n") >= 11):   # the header and ≥ 10 frames
@@ -136,9 +127,9 @@ def test_a_run_that_recorded_frames_keeps_them_after_ctrl_c(tmp_path):
     code, out, err = _finish(p, signal.SIGINT)
     assert code == 0 and "Traceback" not in err, err
     assert "posebridge: recorded x.landmarks.jsonl" in out
-    header, frames = read_landmark_file(path)
-    assert header.image_size == (64, 48) and len(frames) >= 10
-    assert json.loads(path.read_text().splitlines()[0])["image_size"] == [64, 48]
+    rep = ReadReport()
+    header, frames = read_landmark_file(path, rep)
+    assert header.source == "camera:0" and len(frames) >= 10 and not rep.skipped and not rep.truncated_tail
     for f in frames:   # each a frame of the sample, as the fake camera's estimator gave it
         assert min(np.abs(f.world - s.world).max() for s in SAMPLE) < 2e-6
 
@@ -181,23 +172,18 @@ def test_a_path_that_cannot_be_written_is_refused_at_once_in_one_line(tmp_path):
     for path in (tmp_path / "a_file" / "x.landmarks.jsonl", tmp_path / "folder.landmarks.jsonl"):
         (tmp_path / "folder.landmarks.jsonl").mkdir(exist_ok=True)
         with pytest.raises(RecorderError) as e:
-            make_recorders([str(path)], skeleton=default_skeleton(), avatar=None, avatar_label="default",
-                           mirror=False, source="camera:0", fps=None)
+            _recorder(path)
         assert str(e.value).startswith(f"cannot record {path}: ") and "\n" not in str(e.value)
     assert _names(tmp_path) == ["a_file", "folder.landmarks.jsonl"]
 
 
 def test_appending_to_an_empty_file_that_gets_no_frame_leaves_it(tmp_path):
     """An existing empty file (say, an earlier crash's) is not ours to remove."""
-    (rec,) = make_recorders([str(tmp_path / "e.landmarks.jsonl")], skeleton=default_skeleton(), avatar=None,
-                            avatar_label="default", mirror=False, source="camera:0", fps=None, append=True)
+    path = tmp_path / "e.landmarks.jsonl"
+    path.write_bytes(b"")
+    rec = _recorder(path, append=True)
     rec.close()
-    assert (tmp_path / "e.landmarks.jsonl").exists() is False
-    (tmp_path / "e.landmarks.jsonl").write_bytes(b"")
-    (rec,) = make_recorders([str(tmp_path / "e.landmarks.jsonl")], skeleton=default_skeleton(), avatar=None,
-                            avatar_label="default", mirror=False, source="camera:0", fps=None, append=True)
-    rec.close()
-    assert (tmp_path / "e.landmarks.jsonl").read_bytes() == b"" and not rec.written
+    assert path.read_bytes() == b"" and not rec.written
 
 
 # ---- readers of an empty file --------------------------------------------------------------------
