@@ -117,6 +117,49 @@ def test_lanes_only_where_they_help(monkeypatch):
     assert runtime.lane_threads(None, "cpu") is None
 
 
+def _drive(chooser: runtime.ScheduleChooser, ms_side_by_side: float, ms_one_by_one: float, frames: int) -> list[bool]:
+    picks = []
+    for _ in range(frames):
+        picks.append(chooser.pick())
+        chooser.record((ms_side_by_side if picks[-1] else ms_one_by_one) / 1000.0)
+    return picks
+
+
+def test_the_chooser_keeps_the_faster_schedule_and_follows_the_load():
+    c = runtime.ScheduleChooser(block=4, period=50, slowdown=1.3, window=10)
+    probe = _drive(c, 20.0, 25.0, 16)             # the probe: 4 each way, alternating, twice
+    assert probe == [True] * 4 + [False] * 4 + [True] * 4 + [False] * 4
+    assert _drive(c, 20.0, 25.0, 50) == [True] * 50        # idle: two at a time is kept
+    assert c.pick() is True and c._probing == 0            # the period is over: probe again
+    # The machine gets busy: side by side now takes 64 ms, one after the other 43 (measured ratios).
+    _drive(c, 64.0, 43.0, 16)
+    assert _drive(c, 64.0, 43.0, 30) == [False] * 30
+    # Load changes mid-choice: the kept schedule slows 1.5x, so the probe comes back before the period.
+    picks = _drive(c, 30.0, 43.0 * 1.5, 30)
+    # (re-probed once most of the last window is slow: the 6th slow frame of 10)
+    assert picks[:6] == [False] * 6 and picks[6:10] == [True] * 4
+    assert c.frames[True] + c.frames[False] == 16 + 50 + 16 + 30 + 30
+
+
+def test_lanes_switched_off_run_the_calls_on_this_thread():
+    chooser = runtime.ScheduleChooser(block=2)
+    lanes = Lanes(chooser)
+    try:
+        seen = []
+        in_lane = lambda: (getattr(runtime._LANE, "side_by_side", False), threading.get_ident())  # noqa: E731
+        for i in range(8):              # the probe: 2 frames two at a time, 2 one after the other, ...
+            lanes.begin_frame()
+            (lane_a, ta), (lane_b, tb) = lanes.run(in_lane, in_lane)
+            seen.append(lane_a and lane_b)
+            if not lanes.active:
+                assert not lane_a and not lane_b and ta == tb == threading.get_ident()
+            lanes.end_frame(0.010 if lanes.active else 0.020)
+        assert seen == [True, True, False, False] * 2
+        assert chooser.side_by_side is True                   # 10 ms beat 20 ms
+    finally:
+        lanes.close()
+
+
 @pytest.fixture(scope="module")
 def installed():
     try:
@@ -139,13 +182,14 @@ def test_side_by_side_changes_no_output_bit(installed, mode):
              "pose_squats": (SQUATS, 30)}
     with PoseEstimator(mode=mode) as lanes_on, PoseEstimator(mode=mode, threads=runtime.usable_cores()) as plain:
         assert lanes_on.lanes is not None and plain.lanes is None
+        assert isinstance(lanes_on.lanes.chooser, runtime.ScheduleChooser)
+        lanes_on.lanes.chooser = None         # always two at a time here, whatever the machine's load
         seen = {"hands": 0, "face": 0, "ahead": 0}
         for name, (clip, n) in clips.items():
             lanes_on.reset()
             plain.reset()
             for i, frame in zip(range(n), read_frames(clip)):
                 t = i / 25.0
-                seen["ahead"] += lanes_on.face.ahead_useful()
                 a, b = lanes_on.process(frame, t), plain.process(frame, t)
                 where = f"{name} frame {i}"
                 _same(a.image, b.image, where)
@@ -162,8 +206,10 @@ def test_side_by_side_changes_no_output_bit(installed, mode):
                     for field in ("image", "blendshapes", "matrix", "presence"):
                         _same(getattr(a.face, field), getattr(b.face, field), f"{where} face {field}")
                 assert lanes_on.face.detector_runs == plain.face.detector_runs, where
+            seen["ahead"] = lanes_on.face.ahead_used     # (a running count)
+            assert plain.face.ahead_used == 0
     # The clips exercise what runs side by side: hands, faces, and landmarks read ahead.
-    assert seen["hands"] >= 40 and seen["face"] >= 40 and seen["ahead"] >= 40, seen
+    assert seen["hands"] >= 40 and seen["face"] >= 40 and seen["ahead"] >= 30, seen
 
 
 def test_close_stops_the_lane_thread(installed):

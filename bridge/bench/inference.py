@@ -246,6 +246,7 @@ def main(argv: list[str]) -> int:
         if i == warm or i == args.frames - 1 or (i > warm and i % 1000 == 0):
             rss.append((i, _rss_mb()))
     palm_runs = video.hands.palm_runs if hands else 0
+    chooser = video.lanes.chooser if video.lanes is not None else None
     video.close()
     med_t = float(np.median(tracked_ms)) if tracked_ms else float("nan")
     med_d = float(np.median(det_ms))
@@ -260,6 +261,12 @@ def main(argv: list[str]) -> int:
           if tracked_ms else "tracked frame   none (tracking never held)")
     print(f"detector frame  median {med_d:6.2f} ms  (p90 {np.percentile(det_ms, 90):.2f}, n={len(det_ms)})")
     print(f"video mode: detector ran on {detector_in_video} of {args.frames} frames")
+    if chooser is not None:
+        n = chooser.frames[True] + chooser.frames[False]
+        print(f"schedule: two models at a time on {chooser.frames[True]} of {n} frames, the rest one after the "
+              "other (each kept while faster; see runtime.ScheduleChooser)")
+    else:
+        print("schedule: every model one after the other (--threads given, one core, or not the CPU)")
     growth = rss[-1][1] - rss[0][1]   # rss holds at least the last frame's reading
     print("memory RSS: " + ", ".join(f"{mb:.0f} MiB @ {i}" for i, mb in rss)
           + f"; growth {growth:+.1f} MiB over {rss[-1][0] - rss[0][0]} frames "

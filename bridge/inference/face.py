@@ -255,11 +255,12 @@ class BlendshapeModel:
 @dataclass
 class FaceAhead:
     """A frame's first face step, computed ahead of :meth:`FaceLandmarker.process` (beside the body,
-    which it does not need): the whole-frame detections where there is no tracked region, and the
-    landmark model's output on the region FaceLandmarker alone would use. ``process`` takes what
-    it would have computed the same way and computes the rest."""
+    whose output it does not need): the detections it would start from, and the landmark model's
+    output on the region it would most likely use. ``process`` takes what it would have computed
+    the same way and computes the rest, so the results are the same with or without it."""
 
     whole: list | None = None      # the whole-frame detector's faces (None: it did not run)
+    searched: list | None = None   # the faces in last frame's pose face region (None: not looked)
     rect: Rect | None = None       # the region the landmark model ran on (None: it did not run)
     points: np.ndarray | None = None
     presence: float = 0.0
@@ -300,6 +301,11 @@ class FaceLandmarker:
         self._prev: Rect | None = None
         #: The last tracked region was replaced because it strayed from the pose's face or lost it.
         self._strayed = False
+        #: VIDEO mode: last frame's pose face region (:func:`pose_face_rect`), where a face that
+        #: strays from its tracked region is looked for first.
+        self._search: Rect | None = None
+        #: Frames whose landmarks came from a :class:`FaceAhead` (benchmarks and tests).
+        self.ahead_used = 0
         self._smoother = ImageLandmarkSmoother(SMOOTH_MIN_CUTOFF, SMOOTH_BETA, SMOOTH_DERIVATE_CUTOFF)
 
     @classmethod
@@ -319,7 +325,7 @@ class FaceLandmarker:
 
     def reset(self) -> None:
         """Forget the tracked face (the next VIDEO frame starts with the detector)."""
-        self._prev = None
+        self._prev = self._search = None
         self._strayed = False
         self._smoother.reset()
 
@@ -350,10 +356,16 @@ class FaceLandmarker:
             dets = self.detector.detect(image_bgr, region)
         return detection_rect(dets[0], w, h) if dets else None
 
-    def ahead_useful(self) -> bool:
-        """Whether :meth:`prefetch` is likely to be used: not while the tracked face keeps straying
-        from the pose (fast motion, or a low frame rate), where the region it would read is replaced."""
-        return not self._strayed
+    def _searched(self, image_bgr: np.ndarray, region: Rect, ahead: FaceAhead | None) -> Rect | None:
+        """The region of the face found in ``region`` (last frame's pose face region; the faces
+        found ahead when ``ahead`` looked there), or None."""
+        h, w = image_bgr.shape[:2]
+        self.detector_runs += 1
+        self.seeded_runs += 1
+        dets = ahead.searched if ahead is not None and ahead.searched is not None \
+            else self.detector.detect(image_bgr, region)
+        rect = detection_rect(dets[0], w, h) if dets else None
+        return rect if rect is not None and usable(rect) else None
 
     @staticmethod
     def _check_frame(image_bgr: np.ndarray) -> None:
@@ -361,25 +373,30 @@ class FaceLandmarker:
             raise ValueError(f"expected an H×W×3 uint8 BGR frame, got {image_bgr.dtype} {image_bgr.shape}")
 
     def prefetch(self, image_bgr: np.ndarray) -> FaceAhead:
-        """This frame's first step without the pose (see :class:`FaceAhead`): the landmark model on
-        the tracked region (VIDEO mode), or the whole-frame detection and the landmark model on its
-        region. Reads the tracking state and changes nothing, so it may run beside the body."""
+        """This frame's first step, which needs no pose (see :class:`FaceAhead`): in VIDEO mode the
+        landmark model on the tracked region — or, while the face keeps straying from it (fast
+        motion, a low frame rate), the detector in last frame's pose face region and the landmark
+        model on what it finds; without a tracked region (and in IMAGE mode) the whole-frame
+        detection and the landmark model on its region. Reads the tracking state and changes
+        nothing, so it may run beside the body."""
         self._check_frame(image_bgr)
         h, w = image_bgr.shape[:2]
-        whole = None
+        whole = searched = None
         rect = self._prev if self.mode == "video" else None
-        if rect is None:
+        if rect is not None and self._strayed and self._search is not None:
+            searched = self.detector.detect(image_bgr, self._search)
+            rect = detection_rect(searched[0], w, h) if searched else None
+        elif rect is None:
             whole = self.detector.detect(image_bgr)
             rect = detection_rect(whole[0], w, h) if whole else None
-            if rect is not None and not usable(rect):
-                rect = None
-        if rect is None:
-            return FaceAhead(whole)
+        if rect is None or not usable(rect):
+            return FaceAhead(whole, searched)
         pts, presence = self.landmarks.run(image_bgr, rect)
-        return FaceAhead(whole, rect, pts, presence)
+        return FaceAhead(whole, searched, rect, pts, presence)
 
     def _landmarks_on(self, image_bgr: np.ndarray, rect: Rect, ahead: FaceAhead | None):
         if ahead is not None and ahead.rect is not None and ahead.rect == rect:
+            self.ahead_used += 1
             return ahead.points, ahead.presence
         return self.landmarks.run(image_bgr, rect)
 
@@ -391,8 +408,10 @@ class FaceLandmarker:
         BlazePose order), optional. When the whole-frame detector finds no face, it runs again on
         the region the pose's face points give (:func:`pose_face_rect`); in VIDEO mode a tracked
         region that strays from the pose's face (:func:`follows_pose`) or loses the face is replaced
-        by a fresh detection on the same frame. Without it, and wherever the whole-frame detector
-        finds the face, results are FaceLandmarker's own.
+        by a fresh detection on the same frame: first in last frame's pose face region (which the
+        face rarely leaves in one frame, and which :meth:`prefetch` can search beside the body),
+        then in this frame's. Without it, and wherever the whole-frame detector finds the face,
+        results are FaceLandmarker's own.
 
         ``ahead``: this frame's :meth:`prefetch`, made before this call and after the previous one;
         what it computed is used instead of being computed again (the results are the same).
@@ -401,13 +420,18 @@ class FaceLandmarker:
         if self.mode == "video" and t is None:
             raise ValueError("VIDEO mode needs each frame's time t (seconds)")
         h, w = image_bgr.shape[:2]
+        search = self._search
+        if self.mode == "video":
+            self._search = pose_face_rect(pose_image, w, h) if pose_image is not None else None
         rect = self._prev if self.mode == "video" else None
-        strayed = False
+        strayed = detected = False
         if rect is not None and pose_image is not None and not follows_pose(rect, pose_image, w, h):
             rect, strayed = None, True
             self._smoother.reset()
+            if search is not None:   # (a face found there is on this frame: no pose check needed)
+                rect = self._searched(image_bgr, search, ahead)
+                detected = rect is not None
         self._strayed = strayed
-        detected = False
         if rect is None:
             detected = True
             rect = self._detect(image_bgr, pose_image, ahead.whole if ahead is not None else None, strayed)

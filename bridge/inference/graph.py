@@ -24,9 +24,13 @@ model and changes nothing else.
 
 Two at a time (CPU, ``threads`` left to the estimator, 2+ cores): the face landmark model runs beside
 the body on last frame's face region (or the whole-frame face detection), and the two hands beside
-each other, each on half the cores (:class:`runtime.Lanes`); what each step computes is unchanged.
+each other, each on half the cores (:class:`runtime.Lanes`), while that is the faster schedule on
+this machine now (:class:`runtime.ScheduleChooser`: not on a busy one); what each step computes is
+unchanged.
 """
 from __future__ import annotations
+
+import time
 
 import cv2
 import numpy as np
@@ -37,7 +41,7 @@ from posebridge.inference import roi as roi_mod
 from posebridge.inference.face import FaceLandmarker
 from posebridge.inference.landmarker import PoseLandmarker
 from posebridge.inference.models import BODY_MODELS, FACE_MODELS, ensure_models
-from posebridge.inference.runtime import Lanes, lane_threads, make_session, split_session
+from posebridge.inference.runtime import Lanes, ScheduleChooser, lane_threads, make_session, split_session
 from posebridge.inference.smoothing import (ImageLandmarkSmoother, VisibilitySmoother, WorldLandmarkSmoother,
                                         to_ns)
 
@@ -86,8 +90,9 @@ class PoseEstimator:
         # Never downloads: a missing model is one line naming `posebridge models install`.
         paths = ensure_models(keys=BODY_MODELS + (self.HAND_KEYS if hands else ()) + (FACE_MODELS if face else ()))
         lane = lane_threads(threads, provider) if hands or face else None
-        #: The side-by-side runner (None: every model one after the other).
-        self.lanes = Lanes() if lane is not None else None
+        #: The side-by-side runner (None: every model one after the other), on only while it is the
+        #: faster schedule on this machine now (runtime.ScheduleChooser).
+        self.lanes = Lanes(ScheduleChooser()) if lane is not None else None
         self.detector = det_mod.PoseDetector(make_session(paths["pose_detection"], provider, threads))
         self.landmarker = PoseLandmarker(make_session(paths["pose_landmark_full"], provider, threads))
         self._rect: roi_mod.Rect | None = None
@@ -164,10 +169,20 @@ class PoseEstimator:
 
         ``t``: seconds; in video mode it must increase from call to call (filters use the rate).
         """
+        if self.lanes is None:
+            return self._process(image_bgr, t)
+        start = time.perf_counter()
+        self.lanes.begin_frame()
+        try:
+            return self._process(image_bgr, t)
+        finally:
+            self.lanes.end_frame(time.perf_counter() - start)
+
+    def _process(self, image_bgr: np.ndarray, t: float) -> LandmarkFrame:
         bgr = _as_bgr(image_bgr)
         h, w = bgr.shape[:2]
         ahead = None
-        if self.face is not None and self.lanes is not None and self.face.ahead_useful():
+        if self.face is not None and self.lanes is not None and self.lanes.active:
             # The face's first step needs no pose: its landmark model runs beside the body's.
             body, ahead = self.lanes.side_by_side(lambda: self._body(bgr, t), lambda: self.face.prefetch(bgr))
         else:

@@ -6,6 +6,7 @@ import os
 import threading
 from pathlib import Path
 
+import numpy as np
 import onnxruntime as ort
 
 #: ``--provider`` names → onnxruntime execution providers.
@@ -104,20 +105,85 @@ def split_session(path: str | Path, provider: str, threads: int | None, lane: in
     return solo if lane is None else SplitSession(solo, make_session(path, provider, lane))
 
 
+class ScheduleChooser:
+    """Whether two at a time (:class:`Lanes`) beats one after the other *now*, from the frames' own times.
+
+    Two at a time wins on an idle machine and loses on a busy one: measured on the shared 2-core
+    machine at load average 4–5, body + hands 63.8 against 43.4 ms a frame, with the face 72.1
+    against 57.8 (a lane whose thread is descheduled holds the frame up, where onnxruntime's parallel
+    loops let the other thread take its work over); idle, 22.0 against 25.4 ms. So the estimator
+    probes both — ``block`` frames each way, twice, alternating — keeps the faster by median for
+    ``period`` frames, and probes again then, or sooner when the kept schedule's frames grow
+    ``slowdown`` times slower than they were while probed (the load changed). Either schedule gives
+    the same outputs, so switching changes only the time a frame takes.
+    """
+
+    def __init__(self, block: int = 8, period: int = 240, slowdown: float = 1.3, window: int = 30):
+        self.block, self.period, self.slowdown, self.window = int(block), int(period), float(slowdown), int(window)
+        self.side_by_side = True
+        self._probe: dict[bool, list[float]] = {True: [], False: []}
+        self._probing = 0          # frames into the probe (0 … 4·block − 1); −1: keeping a choice
+        self._kept = 0             # frames since the choice
+        self._kept_ms = 0.0        # the kept schedule's probe median
+        self._recent: list[float] = []
+        #: How many frames ran two at a time and one after the other (benchmarks and tests).
+        self.frames = {True: 0, False: 0}
+
+    def pick(self) -> bool:
+        """The schedule for the next frame (True: two at a time)."""
+        if self._probing >= 0:
+            self.side_by_side = (self._probing // self.block) % 2 == 0
+        return self.side_by_side
+
+    def record(self, seconds: float) -> None:
+        """The time the frame just picked for took."""
+        ms = float(seconds) * 1000.0
+        self.frames[self.side_by_side] += 1
+        if self._probing >= 0:
+            self._probe[self.side_by_side].append(ms)
+            self._probing += 1
+            if self._probing >= 4 * self.block:
+                both = float(np.median(self._probe[True])), float(np.median(self._probe[False]))
+                self.side_by_side = both[0] < both[1]
+                self._kept_ms = min(both)
+                self._probing, self._kept, self._recent = -1, 0, []
+                self._probe = {True: [], False: []}
+            return
+        self._kept += 1
+        self._recent = (self._recent + [ms])[-self.window:]
+        slower = len(self._recent) == self.window and np.median(self._recent) > self.slowdown * self._kept_ms
+        if self._kept >= self.period or slower:
+            self._probing = 0
+
+
 class Lanes:
     """Calls run two at a time: the calling thread and one worker thread take them in order, each
     call inside ``side_by_side`` so that :class:`SplitSession` models run on their lane sessions (a
     call left alone runs on its solo sessions). onnxruntime releases the GIL while a model runs, and
-    so do OpenCV's crops, so the two really overlap."""
+    so do OpenCV's crops, so the two really overlap.
 
-    def __init__(self):
+    ``chooser``: a :class:`ScheduleChooser` that turns the lanes off while one after the other is
+    faster (``begin_frame`` / ``end_frame`` around each frame); None: always on. While off, ``run``
+    makes its calls one after the other on this thread."""
+
+    def __init__(self, chooser: ScheduleChooser | None = None):
         self._worker = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="posebridge-lane")
+        self.chooser = chooser
+        self.active = True
+
+    def begin_frame(self) -> None:
+        if self.chooser is not None:
+            self.active = self.chooser.pick()
+
+    def end_frame(self, seconds: float) -> None:
+        if self.chooser is not None:
+            self.chooser.record(seconds)
 
     def run(self, *calls):
         """Each call's result, in order. One call runs alone on this thread; two or more are shared
         out in the order given (so put a long one first). An exception from any call is raised here
         once both threads have stopped, so nothing runs on after the frame."""
-        if len(calls) < 2:
+        if len(calls) < 2 or not self.active:
             return [c() for c in calls]
         results: list = [None] * len(calls)
         errors: list[BaseException] = []
