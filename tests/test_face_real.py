@@ -29,9 +29,8 @@ import numpy as np
 import pytest
 
 from face_eval import compare, frames_of, read_golden
-from posebridge.inference import face as face_mod
-from posebridge.inference import models
 from posebridge.solving import FacePoses
+from test_face_graph import _landmarker, built  # noqa: F401 (built: the face models' sessions, a fixture)
 
 FIXTURES = Path(__file__).with_name("fixtures")
 CLIP = FIXTURES / "footage" / "blinks.mp4"
@@ -42,25 +41,6 @@ OPEN_BOTH = [*range(0, 8), 20, 21, 28]
 CLOSED = {"Left": [8, 9, *range(13, 20), 26, 27, 29, 30],     # the subject's own left eye
           "Right": [8, 9, *range(23, 28), 29, 30]}
 SIDE = {"Left": 0, "Right": 1}
-
-
-@pytest.fixture(scope="module")
-def built():
-    try:
-        paths = models.ensure_models(keys=models.FACE_MODELS)
-        from posebridge.inference.face_geometry import FaceGeometry
-        geometry = FaceGeometry.from_file(models.face_geometry_path())
-    except models.ModelsUnavailable as exc:  # a clear failure, not a skip: CI must install the models
-        pytest.fail(f"{exc} (CI: ./dev.sh test runs `posebridge models install` first)")
-    from posebridge.inference.runtime import make_session
-
-    return {k: make_session(p) for k, p in paths.items()}, geometry
-
-
-def _landmarker(built, mode: str) -> face_mod.FaceLandmarker:
-    s, geometry = built
-    return face_mod.FaceLandmarker(s["face_detector"], s["face_landmarks_detector"], s["face_blendshapes"],
-                                   geometry, mode=mode)
 
 
 @pytest.fixture(scope="module")
