@@ -59,9 +59,9 @@ JAW_MAX_DEG = 20.0
 #: The canonical face's inner-lip (13–14) opening at a JAW_MAX_DEG jaw (cm, tests/face_synth.py).
 JAW_OPEN_CM = 3.151
 #: A lid gap this fraction of the neutral one is fully closed. MediaPipe's mesh never shuts a real eye:
-#: closed eyes keep 5–40 % of the neutral gap (tests/test_face_real.py: 20–33 % on a left wink in IMAGE
-#: mode, more in VIDEO mode), so the higher the better for real faces; 0.1 is as high as the synthetic
-#: faces allow (their lids do meet: a lid b of the way closed must read b ± 0.1, worst 0.089 here).
+#: closed eyes keep up to 41 % of the neutral gap (tests/test_face_real.py: 24–33 % on a left wink in
+#: IMAGE mode, more in VIDEO mode), so the higher the better for real faces; 0.1 is as high as the
+#: synthetic faces allow (their lids do meet: a lid b of the way closed must read b ± 0.1, worst 0.089).
 CLOSED_FRACTION = 0.1
 
 #: FaceLandmarker's virtual camera (face_geometry's environment): vertical field of view, degrees.

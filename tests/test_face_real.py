@@ -11,14 +11,18 @@ decoded frames (fixtures/golden/holistic/blinks.image.face_landmarker.jsonl): it
 blend shape scores for the graph, its ``eyeBlinkLeft/Right`` and ``jawOpen`` for the solve.
 
 Bars: the graph as issue 16's (IMAGE: points median ≤ 1 px at 640 px wide, blend shapes median
-|Δ| ≤ 0.02, p95 ≤ 0.05, rotation ≤ 2°). The solve, as a user meets it (our graph in VIDEO mode, the
-neutral face taken from the first second — one blink in it — no calibration by hand): open eyes
-≤ 0.2; a closed mouth ≤ 0.1 on every viseme. Closed eyes: issue 16's "≥ 0.8" holds for the median
-of the closed frames, not for each: MediaPipe's mesh never shuts a real eye (it keeps 5–40 % of
-the neutral lid gap: 20–33 % on this left wink) and CLOSED_FRACTION can rise only to 0.1 before the
-synthetic faces' bar (tests/test_face_expressions.py, whose lids do meet) breaks; so each closed
-frame is held to ≥ 0.6 and to reading at least as closed as MediaPipe's own ``eyeBlink`` score
-(0.47–0.78 on these frames). No wide-open mouth is in this footage (MediaPipe's jawOpen ≤ 0.16).
+|Δ| ≤ 0.02, p95 ≤ 0.05, rotation ≤ 2°). The solve, with the neutral face taken from the clip's
+first second (one blink in it, outvoted by the median) as ``run`` takes it — a single still has no
+neutral, so the clip is what a user's session is: (a) per frame (each frame's own graph result, no
+smoothing): open eyes ≤ 0.2, a closed mouth's aa ≤ 0.1; closed eyes: issue 16's "≥ 0.8" holds for
+the median of the closed frames, not for each — MediaPipe's mesh never shuts a real eye (it keeps
+up to 41 % of the neutral lid gap: 24–33 % on this left wink) and CLOSED_FRACTION can rise only to 0.1
+before the synthetic faces' bar breaks (tests/test_face_expressions.py, whose lids do meet) — so
+each closed frame is held to ≥ 0.6 and to reading at least as closed as MediaPipe's own
+``eyeBlink`` score (0.47–0.78 on these frames); (b) as a user meets it (VIDEO mode's tracking and
+landmark smoothing, the bridge's One Euro on the weights): every blink and wink peaks past 0.6 and
+past MediaPipe's score, settled open eyes ≤ 0.2. No wide-open mouth is in this footage
+(MediaPipe's jawOpen ≤ 0.16), so aa ≥ 0.6 is not checked on a real face here.
 Needs the installed face models (``posebridge models install``).
 """
 from __future__ import annotations
