@@ -14,7 +14,12 @@ Two witnesses, the first that has seen enough wins:
   balls of the feet) the floor is the toes' alone.
 - the body's vertical: hips above the ankles while both legs are straight (standing), averaged;
   failing that (a boxer's guard, a crouch), the hips above the soles' midpoint while both feet are
-  at rest (``BENT_SIGMA_DEG``: less sure).
+  at rest (``BENT_SIGMA_DEG``: less sure), or on the very first frame. It is sharpened by the feet's
+  pairs (:func:`_fuse`): the vector from one foot's lowest point to the other's lies on the floor
+  while both stand on it (at rest and low, or on the first frame), so up is ⊥ it. A stance of two
+  feet apart thus fixes the tilt along it from the first frame on, where the body's vertical is off
+  by the posture's lean (a boxer's hips behind the balls of the feet: 10°), and the toes of a person
+  on the balls of the feet, who has not stepped yet, show a line, not a plane (``T_PICK`` 2).
 
 The up vector applied (``T_UP``) starts at the first estimate and then turns toward the newest one
 at a bounded rate: fast for the first seconds of each witness (``FAST_DEG_S`` for ``FAST_S``),
@@ -63,6 +68,11 @@ FLOOR_SAMPLE_FRAMES = 15.0
 #: it is known no better than this over the sole points' spread that way (a walk toward the camera
 #: pins the pitch; feet a stride apart sideways leave the roll to the prior).
 SOLE_BIAS_M = 0.01
+#: A heel or toe landmark's own noise per frame (metres; MediaPipe's, as the solver's NOISE_FOOT).
+SOLE_NOISE_M = 0.01
+#: The first frame's two feet are taken to stand on the floor (a pair) unless one foot's lowest
+#: point stands higher than this slope over the other's (a step: tan 20°).
+PAIR_MAX_SLOPE = 0.36
 
 #: What the applied up vector came from (``T_SOURCE``; ``SOURCES`` names them).
 SRC_NONE, SRC_BODY, SRC_FLOOR, SRC_GIVEN = 0, 1, 2, 3
@@ -81,9 +91,10 @@ T_W = 7                 # floor evidence: weight, Σw·p (3), Σw·p pᵀ (6: xx
 T_BODY = 17             # body evidence: weight, Σw·up (3)
 T_TOE = 21              # the toe points' share of the floor evidence, laid out as T_W's (10)
 T_BENT = 31             # balanced-on-bent-legs evidence: weight, Σw·up (3)
-T_PICK = 35             # 1.0 while the floor is the toes' plane (re-judged every PICK_FRAMES)
-T_RING_K = 36           # ring frames pushed
-T_RING = 37
+T_PAIR = 35             # the feet's pair evidence: weight, Σ d dᵀ (6: xx xy xz yy yz zz)
+T_PICK = 42             # 1.0 while the floor is the toes' plane, 2.0 while the toes show a line only
+T_RING_K = 43           # ring frames pushed
+T_RING = 44
 T_SIZE = T_RING + RING * _RING_ROW
 
 
@@ -193,14 +204,20 @@ def _posterior(ex, ey, ez, cpp, cpr, crr):
     """The estimate ``e`` (unit up) whose pitch and roll err with the covariance ``[[cpp, cpr],
     [cpr, crr]]`` (radians²) combined with the prior (level, ``PRIOR_*_DEG``, pitch and roll
     independent): the Gaussian posterior's mean, P (P + C)⁻¹ e."""
+    p, r = _posterior_angles(ex, ey, ez, cpp, cpr, crr)
+    return _up(p, r)
+
+
+@njit(cache=True)
+def _posterior_angles(ex, ey, ez, cpp, cpr, crr):
+    """:func:`_posterior` as its pitch and roll (radians)."""
     pitch = math.asin(min(1.0, max(-1.0, -ez)))
     roll = math.atan2(ex, -ey)
     pp, pr = math.radians(PRIOR_PITCH_DEG) ** 2, math.radians(PRIOR_ROLL_DEG) ** 2
     a, b, d = pp + cpp, cpr, pr + crr
     det = a * d - b * b
     ip, ir = (d * pitch - b * roll) / det, (a * roll - b * pitch) / det
-    pitch, roll = pp * ip, pr * ir
-    return math.sin(roll) * math.cos(pitch), -math.cos(roll) * math.cos(pitch), -math.sin(pitch)
+    return pp * ip, pr * ir
 
 
 @njit(cache=True)
@@ -223,31 +240,105 @@ def _floor(st, o, ux, uy, uz, recheck):
     """The floor (:func:`_floor_normal`'s answer) from every still, low sole point, or from the
     toe points alone where the heels' stand higher than SOLE_STEP above the toes' plane (a person
     on the balls of the feet: the heels are not on the floor, and a plane through both, tipped along
-    the feet, would fit them as well as the floor). Which of the two is judged again when
-    ``recheck`` (the choice kept at ``T_PICK`` in between: one eigen-solve a frame, not two)."""
+    the feet, would fit them as well as the floor). Toe points of two feet that have not moved yet
+    lie on a line, not a plane: then there is no floor (zeros; the feet's pairs and the body say
+    where up is, :func:`_fuse`), the heels judged against ``u``. Which of these is judged again
+    when ``recheck`` (the choice kept at ``T_PICK`` in between: one eigen-solve a frame, not two)."""
     if not recheck:
-        if st[o + T_PICK] > 0.0:
+        pick = st[o + T_PICK]
+        if pick > 0.0:
             tx, ty, tz, tpp, tpr, trr = _plane(st, o + T_TOE, ux, uy, uz)
             if tx != 0.0 or ty != 0.0 or tz != 0.0:
                 return tx, ty, tz, tpp, tpr, trr
+            if pick == 2.0:
+                return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
         return _floor_normal(st, o, ux, uy, uz)
     st[o + T_PICK] = 0.0
     nx, ny, nz, cpp, cpr, crr = _floor_normal(st, o, ux, uy, uz)
     tx, ty, tz, tpp, tpr, trr = _plane(st, o + T_TOE, ux, uy, uz)
     w_toe = st[o + T_TOE]
     w_heel = st[o + T_W] - w_toe
-    if (tx == 0.0 and ty == 0.0 and tz == 0.0) or w_heel < MIN_FLOOR_POINTS / 4.0:
+    line = tx == 0.0 and ty == 0.0 and tz == 0.0
+    if w_toe < MIN_FLOOR_POINTS / 4.0:
         return nx, ny, nz, cpp, cpr, crr
-    # The heels' mean height above the toes' mean, along the toes' plane's up.
+    if w_heel < MIN_FLOOR_POINTS / 4.0:
+        if line:        # (too few heels to judge them yet: no plane, judged again next frame)
+            st[o + T_PICK] = 2.0
+            return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+        return nx, ny, nz, cpp, cpr, crr
+    mx, my, mz = (ux, uy, uz) if line else (tx, ty, tz)
+    # The heels' mean height above the toes' mean, along the toes' plane's up (or u's).
     rise = 0.0
     for c in range(3):
         heel_mean = (st[o + T_W + 1 + c] - st[o + T_TOE + 1 + c]) / w_heel
-        n_c = tx if c == 0 else (ty if c == 1 else tz)
+        n_c = mx if c == 0 else (my if c == 1 else mz)
         rise += n_c * (heel_mean - st[o + T_TOE + 1 + c] / w_toe)
     if rise > SOLE_STEP:
+        if line:
+            st[o + T_PICK] = 2.0
+            return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
         st[o + T_PICK] = 1.0
         return tx, ty, tz, tpp, tpr, trr
     return nx, ny, nz, cpp, cpr, crr
+
+
+@njit(cache=True)
+def _lowest(soles, sole_ok, k, rx, ry, rz):
+    """Foot ``k``'s (0 left, 1 right) lowest seen sole point along up ``r`` (its index in
+    ``soles``), or −1 when neither its heel nor its toe was seen."""
+    best, low = -1, math.inf
+    for j in (2 * k, 2 * k + 1):
+        if sole_ok[j]:
+            h = rx * soles[j, 0] + ry * soles[j, 1] + rz * soles[j, 2]
+            if h < low:
+                best, low = j, h
+    return best
+
+
+@njit(cache=True)
+def _fuse(ex, ey, ez, s2, st, b):
+    """The body's estimate ``e`` (unit up, error ``s2`` radians² in pitch and roll) combined with
+    the prior (level, ``PRIOR_*_DEG``) and the feet's pairs at ``st[b:b + 7]`` (weight, Σ d dᵀ of
+    the vectors from one foot's lowest point to the other's, both on the floor: up is ⊥ each, their
+    heights known to SOLE_NOISE_M a frame and SOLE_BIAS_M always): the Gaussian posterior's mode
+    over pitch and roll (a few Gauss–Newton steps). Without pairs: the body against the prior."""
+    p, r = _posterior_angles(ex, ey, ez, s2, 0.0, s2)
+    n = st[b]
+    if n <= 0.0:
+        return _up(p, r)
+    pb = math.asin(min(1.0, max(-1.0, -ez)))
+    rb = math.atan2(ex, -ey)
+    # (a pair's height difference: two points' noise, averaged over the independent samples, and
+    # their bias, which is not)
+    s2d = 2.0 * (SOLE_NOISE_M * SOLE_NOISE_M / max(n / FLOOR_SAMPLE_FRAMES, 1.0) + SOLE_BIAS_M * SOLE_BIAS_M)
+    k = 1.0 / (n * s2d)
+    sxx, sxy, sxz, syy, syz, szz = (st[b + 1] * k, st[b + 2] * k, st[b + 3] * k, st[b + 4] * k,
+                                    st[b + 5] * k, st[b + 6] * k)
+    ip, ir = 1.0 / math.radians(PRIOR_PITCH_DEG) ** 2, 1.0 / math.radians(PRIOR_ROLL_DEG) ** 2
+    for _ in range(4):
+        cp, sp, cr, sr = math.cos(p), math.sin(p), math.cos(r), math.sin(r)
+        ux, uy, uz = sr * cp, -cr * cp, -sp         # u and its derivatives in pitch and roll
+        px, py, pz = -sr * sp, cr * sp, -cp
+        rx, ry = cr * cp, sr * cp                   # (∂u/∂r has no z)
+        # S v for v = u, ∂u/∂p, ∂u/∂r
+        sux, suy, suz = sxx * ux + sxy * uy + sxz * uz, sxy * ux + syy * uy + syz * uz, sxz * ux + syz * uy + szz * uz
+        spx, spy, spz = sxx * px + sxy * py + sxz * pz, sxy * px + syy * py + syz * pz, sxz * px + syz * py + szz * pz
+        srx, sry, srz = sxx * rx + sxy * ry, sxy * rx + syy * ry, sxz * rx + syz * ry
+        a = ip + 1.0 / s2 + px * spx + py * spy + pz * spz
+        c = px * srx + py * sry + pz * srz
+        d = ir + 1.0 / s2 + rx * srx + ry * sry
+        gp = ip * p + (p - pb) / s2 + px * sux + py * suy + pz * suz
+        gr = ir * r + (r - rb) / s2 + rx * sux + ry * suy
+        det = a * d - c * c
+        p -= (d * gp - c * gr) / det
+        r -= (a * gr - c * gp) / det
+    return _up(p, r)
+
+
+@njit(cache=True)
+def _up(p, r):
+    """The up vector of pitch ``p`` and roll ``r`` (radians; :func:`up_from_pitch_roll`)."""
+    return math.sin(r) * math.cos(p), -math.cos(r) * math.cos(p), -math.sin(p)
 
 
 @njit(cache=True)
@@ -265,13 +356,14 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
     dt = t - st[o + T_T_LAST] if st[o + T_HAVE] > 0.0 else 0.0
     st[o + T_T_LAST] = t
     keep = math.exp(-max(dt, 0.0) / MEMORY_S)
-    for j in range(T_W, T_BENT + 4):        # floor, body, toe and bent-body evidence
+    for j in range(T_W, T_PAIR + 7):        # floor, body, toe, bent-body and pair evidence
         st[o + j] *= keep
     ux, uy, uz = st[o + T_UP], st[o + T_UP + 1], st[o + T_UP + 2]
     # The floor as the evidence so far has it (one 3 × 3 eigen-solve a frame: it serves both the
     # low-point test and this frame's estimate, which thus lags the evidence by a frame).
     ref = (ux, uy, uz) if st[o + T_HAVE] > 0.0 else (0.0, -1.0, 0.0)
-    fx, fy, fz, f_pp, f_pr, f_rr = _floor(st, o, ref[0], ref[1], ref[2], int(st[o + T_RING_K]) % PICK_FRAMES == 0)
+    recheck = int(st[o + T_RING_K]) % PICK_FRAMES == 0 or st[o + T_PICK] == 2.0
+    fx, fy, fz, f_pp, f_pr, f_rr = _floor(st, o, ref[0], ref[1], ref[2], recheck)
     have_floor = fx != 0.0 or fy != 0.0 or fz != 0.0
     # --- the floor: still, low sole points.
     k = int(st[o + T_RING_K])
@@ -304,10 +396,10 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
             if t - st[r] >= STILL_SPAN:
                 best = r
                 break
+        still = np.zeros(4, dtype=np.bool_)
+        height = np.zeros(4)
         if best >= 0 and floor_h < math.inf:
             span = t - st[best]
-            still = np.zeros(4, dtype=np.bool_)
-            height = np.zeros(4)
             for j in range(4):
                 if not sole_ok[j]:
                     continue
@@ -336,6 +428,32 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
                 if j % 2 == 1:      # (left toe, right toe)
                     _add_point(st, o + T_TOE, soles[j, 0], soles[j, 1], soles[j, 2])
             balanced = (still[0] or still[1]) and (still[2] or still[3])
+        # --- the feet's pair: one foot's lowest point to the other's, while both stand on the
+        # floor (at rest and low), or on the first frame (before any estimate: a person found
+        # standing, whose two feet show where up is before any foot has been seen at rest; unless
+        # one foot is clearly up, a step). Up is ⊥ it: the stance of two feet apart pins the tilt
+        # along it from the first frame on, where the body's vertical is off by a posture's lean.
+        first = st[o + T_HAVE] == 0.0
+        rx, ry, rz = ux, uy, uz
+        if first:
+            rx, ry, rz = _unit(support[0], support[1], support[2])
+        lo0, lo1 = _lowest(soles, sole_ok, 0, rx, ry, rz), _lowest(soles, sole_ok, 1, rx, ry, rz)
+        if lo0 >= 0 and lo1 >= 0 and (rx != 0.0 or ry != 0.0 or rz != 0.0):
+            dx, dy, dz = soles[lo0, 0] - soles[lo1, 0], soles[lo0, 1] - soles[lo1, 1], soles[lo0, 2] - soles[lo1, 2]
+            if first:
+                ok = abs(rx * dx + ry * dy + rz * dz) <= PAIR_MAX_SLOPE * math.sqrt(dx * dx + dy * dy + dz * dz)
+                balanced = ok
+            else:
+                ok = balanced and height[lo0] <= LOW_BAND and height[lo1] <= LOW_BAND
+            if ok:
+                q = o + T_PAIR
+                st[q] += 1.0
+                st[q + 1] += dx * dx
+                st[q + 2] += dx * dy
+                st[q + 3] += dx * dz
+                st[q + 4] += dy * dy
+                st[q + 5] += dy * dz
+                st[q + 6] += dz * dz
     # --- the body's vertical: standing straight, or else balanced on both feet at rest.
     b = T_BODY if standing else (T_BENT if balanced else -1)
     v = body if standing else support
@@ -352,11 +470,11 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
         if st[o + T_BODY] >= MIN_BODY_FRAMES:
             ex, ey, ez = _unit(st[o + T_BODY + 1], st[o + T_BODY + 2], st[o + T_BODY + 3])
             src = SRC_BODY
-            ex, ey, ez = _shrink(ex, ey, ez, math.radians(BODY_SIGMA_DEG))
+            ex, ey, ez = _fuse(ex, ey, ez, math.radians(BODY_SIGMA_DEG) ** 2, st, o + T_PAIR)
         elif st[o + T_BENT] >= MIN_BODY_FRAMES:
             ex, ey, ez = _unit(st[o + T_BENT + 1], st[o + T_BENT + 2], st[o + T_BENT + 3])
             src = SRC_BODY
-            ex, ey, ez = _shrink(ex, ey, ez, math.radians(BENT_SIGMA_DEG))
+            ex, ey, ez = _fuse(ex, ey, ez, math.radians(BENT_SIGMA_DEG) ** 2, st, o + T_PAIR)
     else:
         ex, ey, ez = _posterior(ex, ey, ez, f_pp, f_pr, f_rr)
     if src == SRC_NONE:

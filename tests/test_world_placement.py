@@ -352,6 +352,10 @@ def test_boxing_on_the_balls_of_the_feet(skel, pitch, mode):
         assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10, s
     today, _, _ = _run(skel, "boxing", pitch, SolverConfig(root_motion=False, smoothing=cfg.smoothing), False)
     assert today["up.med"] >= pitch - 3.0 and today["slide.med"] > 0.05, today
+    if pitch == 0.0:
+        # A level camera: as good as today's solve, which knows it is level (live 2.2° against
+        # 2.2°; 3.6° before the first frame's estimate and the toes' line, tilt._fuse).
+        assert s["up.med"] <= today["up.med"] + 0.6, (s, today)
 
 
 def test_raised_heels_are_left_off_the_floor():
@@ -397,3 +401,69 @@ def test_other_noise_seeds_live(clip, seed):
     for pitch in (0.0, 20.0, 35.0):
         s, _, tilts = _run(default_skeleton(), clip, pitch, SolverConfig(), True, seed=seed)
         assert s["up.med"] <= 4.0 and tilts[-1]["source"] == "floor", (pitch, s)
+
+
+def _first_tilt_error(clip, pitch, seed=0):
+    """Degrees between the tilt applied to the first frame, live, and the camera's true one."""
+    sc = scene(clip)
+    seen = observe(sc, Camera(pitch_deg=pitch), seed=seed)
+    s = Solver(default_skeleton(), SolverConfig())
+    s.solve(seen.frames(sc.t)[0])
+    u = tilt.up_from_pitch_roll(s.tilt["pitch_deg"], s.tilt["roll_deg"])
+    return float(np.degrees(np.arccos(np.clip(u @ seen.up, -1.0, 1.0)))), s.tilt["source"]
+
+
+@pytest.mark.parametrize("pitch", [20.0, 35.0])
+def test_boxing_live_feet_stay_planted_from_the_first_frame(skel, pitch):
+    """Live boxing under a pitched camera: both feet are planted from the first frame for 3.5 s
+    (tests/world_boxing.py) while the tilt is found. The guard on bent knees and the balls of the
+    feet gave no estimate until the feet had been seen at rest, so the first frames were solved
+    level and the tilt then turned 20–35° under the planted feet (slide p95 31–58 cm on human
+    proportions, 18–42 cm on the robot); and the heels' and toes' plane, tipped by the raised
+    heels, then moved it by 4° more. Now the first frame's two feet (tilt's pair witness, ⊥ up)
+    pin the tilt along the stance, and the toes' line stands in for the toes' plane until the feet
+    have stepped (tilt._floor, T_PICK 2): the issue's slide bars on human proportions, every seed
+    (measured: median 1.5–2.6 cm, p95 2.8–5.3 cm); on the robot p95 3.4–6.0 cm, median 2.6–3.0 cm."""
+    for seed in (0, 1, 2):
+        s, _, _ = _run(default_skeleton(), "boxing", pitch, SolverConfig(), True, seed=seed)
+        assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10 and s["sink.max"] <= 0.02, (seed, s)
+        assert s["up.med"] <= 4.0 and s["root.med"] <= 0.03 and s["drift"] <= 0.05, (seed, s)
+        r, _, _ = _run(skel, "boxing", pitch, SolverConfig(), True, seed=seed)
+        assert r["slide.med"] <= 0.035 and r["slide.p95"] <= 0.10 and r["sink.max"] <= 0.02, (seed, r)
+
+
+@pytest.mark.parametrize("pitch", [0.0, 20.0, 35.0])
+def test_the_first_frame_is_levelled_by_an_estimate(pitch):
+    """Live, the very first frame gets an estimate: the boxer on bent legs from the mid-hip over the
+    soles' midpoint and the line between the two feet's lowest points (before: level, 20–35° off
+    under a pitched camera), within 3° (measured 0.7–2.7°)."""
+    for seed in (0, 1):
+        err, source = _first_tilt_error("boxing", pitch, seed)
+        assert source == "body" and err <= 3.0, (seed, err, source)
+
+
+def test_the_feet_pair_pins_the_tilt_along_the_stance():
+    """tilt._fuse: a body vertical 10° off in pitch and 6° in roll (a boxer's hips behind the balls
+    of the feet), with pairs of feet points along the view (a stance 0.5 m deep) on a floor seen by a
+    camera pitched 30°: the pitch comes from the pairs (within a degree), the roll from the level
+    prior (the pairs say nothing across them; the body's 15° σ little)."""
+    true = tilt.up_from_pitch_roll(30.0, 0.0)
+    body = tilt.up_from_pitch_roll(40.0, -6.0)
+    # Floor vectors ⊥ true up: mostly along the camera's view (its z), a little sideways.
+    along = np.cross(true, [1.0, 0.0, 0.0])
+    along /= np.linalg.norm(along)
+    side = np.cross(along, true)
+    st = np.zeros(tilt.T_SIZE)
+    rng = np.random.default_rng(0)
+    b = tilt.T_PAIR
+    for _ in range(30):
+        d = 0.5 * along + 0.1 * side + rng.normal(0.0, 0.01, 3)
+        st[b] += 1.0
+        st[b + 1:b + 7] += [d[0] * d[0], d[0] * d[1], d[0] * d[2], d[1] * d[1], d[1] * d[2], d[2] * d[2]]
+    e = np.array(tilt._fuse(*body, np.radians(tilt.BENT_SIGMA_DEG) ** 2, st, b))
+    p, r = tilt.pitch_roll(e)
+    assert abs(p - 30.0) < 1.0 and abs(r) < 1.0, (p, r)
+    # Without pairs: the body against the prior (tilt._shrink), its pitch well short of 30° + 10°.
+    p0, _ = tilt.pitch_roll(np.array(tilt._fuse(*body, np.radians(tilt.BENT_SIGMA_DEG) ** 2, np.zeros(tilt.T_SIZE), b)))
+    assert p0 == pytest.approx(tilt.pitch_roll(np.array(tilt._shrink(*body, np.radians(tilt.BENT_SIGMA_DEG))))[0], abs=1e-6)
+    assert abs(p0 - 30.0) > 1.5, p0
