@@ -1,4 +1,4 @@
-"""Make tests/fixtures/footage/face_pan.mp4 and record MediaPipe's own FaceLandmarker on it (not a test).
+"""Make the face clips (footage/face_pan.mp4, footage/blinks.mp4) and record MediaPipe's own FaceLandmarker on them (not a test).
 
 The clip: business-person.png (mediapipe-samples, Apache-2.0) moved, turned and scaled by a
 similarity transform per frame — 640×640, 30 fps, 40 frames; the face pans, rolls ±25°, grows
