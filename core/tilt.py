@@ -227,12 +227,18 @@ def _add_point(st, b, px, py, pz):
     st[b + 1] += px
     st[b + 2] += py
     st[b + 3] += pz
-    st[b + 4] += px * px
-    st[b + 5] += px * py
-    st[b + 6] += px * pz
-    st[b + 7] += py * py
-    st[b + 8] += py * pz
-    st[b + 9] += pz * pz
+    _add_outer(st, b + 4, px, py, pz)
+
+
+@njit(cache=True)
+def _add_outer(st, b, x, y, z):
+    """``v vᵀ`` into the six sums at ``st[b:b + 6]`` (xx xy xz yy yz zz)."""
+    st[b] += x * x
+    st[b + 1] += x * y
+    st[b + 2] += x * z
+    st[b + 3] += y * y
+    st[b + 4] += y * z
+    st[b + 5] += z * z
 
 
 @njit(cache=True)
@@ -302,10 +308,10 @@ def _fuse(ex, ey, ez, s2, st, b):
     the vectors from one foot's lowest point to the other's, both on the floor: up is ⊥ each, their
     heights known to SOLE_NOISE_M a frame and SOLE_BIAS_M always): the Gaussian posterior's mode
     over pitch and roll (a few Gauss–Newton steps). Without pairs: the body against the prior."""
-    p, r = _posterior_angles(ex, ey, ez, s2, 0.0, s2)
     n = st[b]
     if n <= 0.0:
-        return _up(p, r)
+        return _shrink(ex, ey, ez, math.sqrt(s2))
+    p, r = _posterior_angles(ex, ey, ez, s2, 0.0, s2)      # (the start: the body against the prior)
     pb = math.asin(min(1.0, max(-1.0, -ez)))
     rb = math.atan2(ex, -ey)
     # (a pair's height difference: two points' noise, averaged over the independent samples, and
@@ -446,14 +452,8 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
             else:
                 ok = balanced and height[lo0] <= LOW_BAND and height[lo1] <= LOW_BAND
             if ok:
-                q = o + T_PAIR
-                st[q] += 1.0
-                st[q + 1] += dx * dx
-                st[q + 2] += dx * dy
-                st[q + 3] += dx * dz
-                st[q + 4] += dy * dy
-                st[q + 5] += dy * dz
-                st[q + 6] += dz * dz
+                st[o + T_PAIR] += 1.0
+                _add_outer(st, o + T_PAIR + 1, dx, dy, dz)
     # --- the body's vertical: standing straight, or else balanced on both feet at rest.
     b = T_BODY if standing else (T_BENT if balanced else -1)
     v = body if standing else support
