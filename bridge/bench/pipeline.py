@@ -45,6 +45,7 @@ from posebridge.core.solver import Solver, SolverConfig
 TARGET_REPLAY_MS = 2.0
 TARGET_INFERENCE_MS = 35.0          # body only (--no-hands)
 TARGET_HANDS_MS = 45.0              # body and both hands (issue 15)
+TARGET_FACE_MS = 50.0               # body, both hands and the face: everything on (issue 16)
 
 
 class _CountHands:
@@ -284,7 +285,7 @@ def main(argv: list[str]) -> int:
         _print("replay (bundled sample, 30 fps, VMC + WebSocket)", r, TARGET_REPLAY_MS)
     runs = [("inference", False, TARGET_INFERENCE_MS)]
     if not a.no_hands:
-        runs.insert(0, ("inference_hands", True, TARGET_HANDS_MS))
+        runs.insert(0, ("inference_hands", True, TARGET_FACE_MS if a.face else TARGET_HANDS_MS))
     for key, hands, target in runs if not a.no_video else ():
         what = ("body + hands" + (" + face" if a.face else "")) if hands else "body only, --no-hands"
         try:
