@@ -1,6 +1,7 @@
 """onnxruntime sessions: threads, spinning off, execution provider selection, and two models at once."""
 from __future__ import annotations
 
+import collections
 import concurrent.futures
 import os
 import threading
@@ -125,7 +126,7 @@ class ScheduleChooser:
         self._probing = 0          # frames into the probe (0 … 4·block − 1); −1: keeping a choice
         self._kept = 0             # frames since the choice
         self._kept_ms = 0.0        # the kept schedule's probe median
-        self._recent: list[float] = []
+        self._recent: collections.deque[float] = collections.deque(maxlen=self.window)
         #: How many frames ran two at a time and one after the other (benchmarks and tests).
         self.frames = {True: 0, False: 0}
 
@@ -146,11 +147,12 @@ class ScheduleChooser:
                 both = float(np.median(self._probe[True])), float(np.median(self._probe[False]))
                 self.side_by_side = both[0] < both[1]
                 self._kept_ms = min(both)
-                self._probing, self._kept, self._recent = -1, 0, []
+                self._probing, self._kept = -1, 0
+                self._recent.clear()
                 self._probe = {True: [], False: []}
             return
         self._kept += 1
-        self._recent = (self._recent + [ms])[-self.window:]
+        self._recent.append(ms)
         slower = len(self._recent) == self.window and np.median(self._recent) > self.slowdown * self._kept_ms
         if self._kept >= self.period or slower:
             self._probing = 0
