@@ -281,13 +281,15 @@ S_LEG_SUM = _s.add(1)                   # the person's leg length (hip→knee→
 S_LEG_N = _s.add(1)                     # …over this many frames
 S_HIPS_XZ = _s.add(2)                   # the hips' place on the floor, last frame out (VRM1, m)
 #: Per foot: planted (1.0), the lock's blend weight, where it was planted (3: the sole point that
-#: touched, FOOT_J: 0 heel, 1 toe), its last unlocked
-#: place over the last FOOT_RING frames (time, x, y, z each, oldest overwritten), how many were
-#: pushed, where the person's own foot was planted (FOOT_PERSON: x, z, the avatar's world and
-#: scale); then the time of the last frame the feet saw.
-FOOT_RING = 12
-FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PERSON, FOOT_PAST = 0, 1, 2, 5, 6, 7, 9
-FOOT_LEN = FOOT_PAST + 4 * FOOT_RING
+#: touched, FOOT_J: 0 heel, 1 toe), how many frames were pushed to its past, where the person's own
+#: foot was planted (FOOT_PERSON: x, z, the avatar's world and scale), when its run of frames
+#: began (FOOT_T0: after a gap there is no past), and its last unlocked place over the last
+#: FOOT_RING frames (FOOT_ROW each, oldest overwritten: time, the hips bone, the tilt's up vector
+#: then, the person's foot from the mid-hip, the avatar's heel and toe); then the time of the last frame
+#: the feet saw. (FOOT_RING covers FOOT_SPAN_MAX_S at up to 75 fps.)
+FOOT_RING, FOOT_ROW = 32, 16
+FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PERSON, FOOT_T0, FOOT_PAST = 0, 1, 2, 5, 6, 7, 9, 10
+FOOT_LEN = FOOT_PAST + FOOT_ROW * FOOT_RING
 S_FOOT = _s.add(2 * FOOT_LEN)
 S_T_FOOT = _s.add(1)
 #: Per avatar side: the thumb's hinge axis last frame (hand axes) and that frame's time.
@@ -373,6 +375,10 @@ FOOT_BLEND_S = 0.075
 #: A live foot jitters by a centimetre or two a frame (0.3–0.6 m/s at 30 fps): its speed is judged
 #: over at least this long (and at most FOOT_SPAN_MAX_S), from where it was then to where it is now.
 FOOT_SPAN_S, FOOT_SPAN_MAX_S = 0.25, 0.4
+#: A lock taking hold holds the foot where it landed (:func:`_landed`): as far back as the person's
+#: foot stood within LAND_NEAR_M across the floor and LAND_RISE_M up of where it stands now, at
+#: most LAND_BACK_S.
+LAND_NEAR_M, LAND_RISE_M, LAND_BACK_S = 0.04, 0.02, 0.4
 #: Seconds of roots whose line gives the first frame's place (the relative origin): the avatar's
 #: place may shift by the first frame's noise (centimetres) over this long, then stays.
 ORIGIN_S = 1.0
@@ -1254,25 +1260,28 @@ def _solve_z(rf, ri, st, t, z, tracked, seen, out):
                     person = math.inf     # (a foot not seen whole: never planted by it)
                 # The person's own foot on the floor (its heel and toe's midpoint; the avatar's
                 # world and scale): how far it drifts is the person's, whatever the avatar's legs.
+                # Whether it stands still is the person's too: an avatar of other proportions
+                # (a wider pelvis, other legs) moves its unlocked foot while the person's stands.
                 a, b = ri[I_FOOT_VIS + 2 * k], ri[I_FOOT_VIS + 2 * k + 1]
-                px = st[S_HIPS_XZ] + rf[F_SIGN] * scale * 0.5 * (X[a, 0] + X[b, 0])
-                pz = st[S_HIPS_XZ + 1] + rf[F_SIGN + 2] * scale * 0.5 * (X[a, 2] + X[b, 2])
-                _foot_lock(rf, ri, st, k, t, hips, dt, person, px, pz, out)
+                rel = (rf[F_SIGN] * scale * 0.5 * (X[a, 0] + X[b, 0]), rf[F_SIGN + 1] * scale * 0.5 * (X[a, 1] + X[b, 1]),
+                       rf[F_SIGN + 2] * scale * 0.5 * (X[a, 2] + X[b, 2]))
+                _foot_lock(rf, ri, st, k, t, hips, dt, person, rel, out)
             y = max(y, rf[F_GROUND_OFFSET] - _lowest_sole(rf, ri, out))
     return True, t, tracked, y
 
 
 @njit(cache=True)
-def _foot_lock(rf, ri, st, k, t, hips, dt, person, px, pz, out):
+def _foot_lock(rf, ri, st, k, t, hips, dt, person, rel, out):
     """Leg ``k`` (0 left, 1 right): contact in or out (``CONTACT_*``), and while planted the foot
     held where it landed: the knee's hinge angle set for the hip → ankle distance (law of cosines),
     then the thigh swung (smallest rotation) to point the ankle at its anchor, so the knee stays in
     its hinge plane; the foot keeps its world orientation. ``hips``: the hips bone's position,
     ``person``: the foot's height above the floor as the landmarks show it (metres, the avatar's
-    scale; the contact's height is the lower of that and the avatar's own), ``px, pz``: the
-    person's foot on the floor (the drift that releases the lock is the person's: an avatar of
-    other proportions, a wider pelvis, swings its unlocked foot further on a turn), ``out (B, 4)``
-    the local rotations, changed in place."""
+    scale; the contact's height is the lower of that and the avatar's own), ``rel``: the person's
+    foot (its heel and toe's midpoint) from the mid-hip (VRM1 axes, the avatar's scale): its speed
+    and drift are what plant and release the foot (an avatar of other proportions, a wider pelvis,
+    swings its unlocked foot further on a turn, and moves it while the person's stands),
+    ``out (B, 4)`` the local rotations, changed in place."""
     b = I_LIMB_BONES + 3 * (k + 2)
     iu, il, iff = ri[b], ri[b + 1], ri[b + 2]
     qh = _q4(out[0], 0)
@@ -1283,45 +1292,57 @@ def _foot_lock(rf, ri, st, k, t, hips, dt, person, px, pz, out):
     hip = _axpy(1.0, rotate_parts(qh, _v3(rf, o)), hips)
     knee = _axpy(1.0, rotate_parts(q_up, _v3(rf, o + 3)), hip)
     ankle = _axpy(1.0, rotate_parts(q_low, _v3(rf, o + 6)), knee)
-    sole = math.inf
-    jlow = 0
-    for j in range(2):
-        y = ankle[1] + rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * j))[1]
-        if y < sole:
-            sole, jlow = y, j
+    heel = _axpy(1.0, rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k)), ankle)
+    toe = _axpy(1.0, rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3)), ankle)
+    sole, jlow = (heel[1], 0) if heel[1] <= toe[1] else (toe[1], 1)
     height = min(sole - rf[F_GROUND_OFFSET], person)
     f = S_FOOT + FOOT_LEN * k
     fresh = dt > 0.0 and dt < 0.25      # (after a gap there is no speed to judge by: start again)
     kk = int(st[f + FOOT_K]) if fresh else 0
+    if kk == 0:
+        st[f + FOOT_T0] = t
+    u = _v3(st, S_TILT + tilt.T_UP)
+    foot = _axpy(1.0, rel, hips)        # the person's foot, on the avatar's hips
+    px, pz = foot[0], foot[2]
     speed = math.inf
     for back in range(1, min(kk, FOOT_RING - 1) + 1):
-        r = f + FOOT_PAST + 4 * ((kk - back) % FOOT_RING)
+        r = f + FOOT_PAST + FOOT_ROW * ((kk - back) % FOOT_RING)
         span = t - st[r]
         if span > FOOT_SPAN_MAX_S:
             break
         if span >= FOOT_SPAN_S:
-            d = _axpy(-1.0, (st[r + 1], st[r + 2], st[r + 3]), ankle)
+            d = _axpy(-1.0, _foot_then(rf, st, r, u), foot)
             speed = math.sqrt(_dot(d, d)) / span
             break
-    r = f + FOOT_PAST + 4 * (kk % FOOT_RING)
+    r = f + FOOT_PAST + FOOT_ROW * (kk % FOOT_RING)
     st[r] = t
-    _put3(st, r + 1, ankle)
+    _put3(st, r + 1, hips)
+    _put3(st, r + 4, u)
+    _put3(st, r + 7, rel)
+    _put3(st, r + 10, heel)
+    _put3(st, r + 13, toe)
     st[f + FOOT_K] = kk + 1
-    fresh = speed < math.inf
+    judged = speed < math.inf
+    # The first FOOT_SPAN_S of a run (the first frames, or after a gap) have no speed to judge by:
+    # a foot found on the floor then (not lifted: below CONTACT_OUT_M, as the tilt, still settling,
+    # shows it) is taken to stand, as the tilt takes the first frame's feet, and held until the
+    # speed can be judged.
+    starting = t - st[f + FOOT_T0] < FOOT_SPAN_S
     # The point that touched, where the foot is now (its world orientation as solved).
     off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * int(st[f + FOOT_J])))
     if st[f + FOOT_LOCKED] > 0.0:
         a = _axpy(-1.0, _v3(st, f + FOOT_ANCHOR), _axpy(1.0, off, ankle))
         drift = math.hypot(px - st[f + FOOT_PERSON], pz - st[f + FOOT_PERSON + 1])
-        if not fresh or speed > CONTACT_OUT_SPEED or height > CONTACT_OUT_M or drift > CONTACT_DRIFT_M or \
-                math.sqrt(_dot(a, a)) > CONTACT_REACH_M:
+        if (not judged and not starting) or speed > CONTACT_OUT_SPEED and judged or height > CONTACT_OUT_M or \
+                drift > CONTACT_DRIFT_M or math.sqrt(_dot(a, a)) > CONTACT_REACH_M:
             st[f + FOOT_LOCKED] = 0.0
-    elif fresh and height < CONTACT_IN_M and speed < CONTACT_IN_SPEED:
+    elif height < CONTACT_IN_M and speed < CONTACT_IN_SPEED or starting and not judged and height < CONTACT_OUT_M:
         st[f + FOOT_LOCKED] = 1.0
         st[f + FOOT_J] = jlow
         st[f + FOOT_PERSON], st[f + FOOT_PERSON + 1] = px, pz
         off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * jlow))
-        _put3(st, f + FOOT_ANCHOR, _axpy(1.0, off, ankle))
+        r = _landed(rf, st, f, kk + 1, u)
+        _put3(st, f + FOOT_ANCHOR, _v3(st, r + 10 + 3 * jlow))
     step = max(dt, 0.0) / FOOT_BLEND_S if fresh else 1.0
     w = st[f + FOOT_W]
     w = min(w + step, 1.0) if st[f + FOOT_LOCKED] > 0.0 else max(w - step, 0.0)
@@ -1373,6 +1394,44 @@ def _foot_lock(rf, ri, st, k, t, hips, dt, person, px, pz, out):
         if st[S_T_GOOD + i] == t:
             _put4(st, S_LAST_GOOD + 4 * i, q)
         _put4(st, S_PREV_OUT + 4 * i, q)
+
+
+@njit(cache=True)
+def _foot_then(rf, st, r, u):
+    """The person's foot of the foot's past at row ``r`` (on the avatar's hips then, its world and
+    scale, metres) as the tilt in use now, ``u``, would have placed it: turned from that frame's
+    up to ``u``. A tilt still settling turns the whole body about the hips (1° moves a foot
+    1.5 cm); the foot's speed must not count that as the foot moving."""
+    m = (rf[F_SIGN], rf[F_SIGN + 1], rf[F_SIGN + 2])     # (VRM1 ↔ camera axes: a sign per axis)
+    x, y, z = tilt.unlevel(_v3(st, r + 4), m[0] * st[r + 7], m[1] * st[r + 8], m[2] * st[r + 9])
+    x, y, z = tilt.level(u, x, y, z)
+    return st[r + 1] + m[0] * x, st[r + 2] + m[1] * y, st[r + 3] + m[2] * z
+
+
+@njit(cache=True)
+def _landed(rf, st, f, kk, u):
+    """The row of the foot's past (its sole points: the avatar's world, metres) when the foot came
+    to rest: the contact is judged over FOOT_SPAN_S and more, so by the time the lock takes hold
+    the unlocked foot has followed the solve's leg error, the avatar's other proportions and the
+    settling tilt for a few frames (centimetres, while the person's foot stood); the lock holds
+    the foot where it landed, not where it got to. Back from the newest of the ``kk`` frames of the foot's past, the oldest
+    of an unbroken run in which the person's foot (:func:`_foot_then`, the tilt's turn taken out)
+    stood where it stands now (within LAND_NEAR_M across the floor, LAND_RISE_M up), at most
+    LAND_BACK_S back. (Within a distance of now, not a speed from frame to frame: a live foot
+    jitters by a centimetre or two a frame.)"""
+    r1 = f + FOOT_PAST + FOOT_ROW * ((kk - 1) % FOOT_RING)
+    best = r1
+    t1 = st[r1]
+    now = _foot_then(rf, st, r1, u)
+    for back in range(2, min(kk, FOOT_RING) + 1):
+        r = f + FOOT_PAST + FOOT_ROW * ((kk - back) % FOOT_RING)
+        if st[r] >= st[best] or t1 - st[r] > LAND_BACK_S:
+            break
+        a = _foot_then(rf, st, r, u)
+        if a[1] > now[1] + LAND_RISE_M or math.hypot(a[0] - now[0], a[2] - now[2]) > LAND_NEAR_M:
+            break
+        best = r
+    return best
 
 
 @njit(cache=True)
@@ -1798,10 +1857,11 @@ class Solver:
         if self._st[o + tilt.T_SOURCE] == tilt.SRC_GIVEN:
             return
         up = self._st[o + tilt.T_UP:o + tilt.T_UP + 3].copy()
-        have = self._st[o + tilt.T_HAVE]
+        have, last = self._st[o + tilt.T_HAVE], self._st[o + tilt.T_T_LAST]
         tilt.new_state(self._st, o)
         self._st[o + tilt.T_UP:o + tilt.T_UP + 3] = up
-        self._st[o + tilt.T_HAVE] = have
+        # (the last update's time too: the turn's rate is per second since then)
+        self._st[o + tilt.T_HAVE], self._st[o + tilt.T_T_LAST] = have, last
 
     def _take_size(self, frame: LandmarkFrame) -> None:
         size = frame.image_size

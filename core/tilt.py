@@ -62,6 +62,11 @@ BODY_SIGMA_DEG = 8.0
 BENT_SIGMA_DEG = 15.0
 #: Sole points of one foot standing this many frames count as one independent floor sample.
 FLOOR_SAMPLE_FRAMES = 15.0
+#: Evidence is counted in frames of this rate: a frame weighs its time since the last one times
+#: REF_FPS (at most MAX_FRAME_WEIGHT, the first 1), so what is seen per second, whose noise is
+#: correlated over time, counts the same at any frame rate (a 60 fps camera does not know the
+#: floor twice as surely, or twice as fast).
+REF_FPS, MAX_FRAME_WEIGHT = 30.0, 2.0
 #: How high each heel or toe landmark sits above the sole is unknown by about this much (metres:
 #: heel against toe, one foot against the other, shoes; MediaPipe's own heel/toe noise scale). It
 #: does not average away over frames or footprints, so the floor's tilt toward each direction along
@@ -78,7 +83,7 @@ PAIR_MAX_SLOPE = 0.36
 SRC_NONE, SRC_BODY, SRC_FLOOR, SRC_GIVEN = 0, 1, 2, 3
 SOURCES = ("none", "body", "floor", "given")
 
-RING = 8                # frames of sole points kept for the stillness test
+RING = 24               # frames of sole points kept for the stillness test (STILL_SPAN at up to 150 fps)
 _RING_ROW = 1 + 4 * 4   # time, then per sole point x, y, z, valid
 
 # Offsets within the block.
@@ -133,6 +138,17 @@ def level(u, x, y, z):
     c = -u[1]
     s = (kx * x + kz * z) / max(1.0 + c, 1e-9)
     cx, cy, cz = ky * z - kz * y, kz * x - kx * z, kx * y - ky * x
+    return c * x + cx + kx * s, c * y + cy, c * z + cz + kz * s
+
+
+@njit(cache=True)
+def unlevel(u, x, y, z):
+    """The inverse of :func:`level`: ``(x, y, z)`` of the level frame back in the camera frame
+    whose up is ``u``."""
+    kx, kz = -u[2], u[0]        # (level's axis, reversed)
+    c = -u[1]
+    s = (kx * x + kz * z) / max(1.0 + c, 1e-9)
+    cx, cy, cz = -kz * y, kz * x - kx * z, kx * y
     return c * x + cx + kx * s, c * y + cy, c * z + cz + kz * s
 
 
@@ -221,24 +237,24 @@ def _posterior_angles(ex, ey, ez, cpp, cpr, crr):
 
 
 @njit(cache=True)
-def _add_point(st, b, px, py, pz):
-    """One point into the sums at ``st[b:b + 10]``."""
-    st[b] += 1.0
-    st[b + 1] += px
-    st[b + 2] += py
-    st[b + 3] += pz
-    _add_outer(st, b + 4, px, py, pz)
+def _add_point(st, b, px, py, pz, w):
+    """One point of weight ``w`` into the sums at ``st[b:b + 10]``."""
+    st[b] += w
+    st[b + 1] += w * px
+    st[b + 2] += w * py
+    st[b + 3] += w * pz
+    _add_outer(st, b + 4, px, py, pz, w)
 
 
 @njit(cache=True)
-def _add_outer(st, b, x, y, z):
-    """``v vᵀ`` into the six sums at ``st[b:b + 6]`` (xx xy xz yy yz zz)."""
-    st[b] += x * x
-    st[b + 1] += x * y
-    st[b + 2] += x * z
-    st[b + 3] += y * y
-    st[b + 4] += y * z
-    st[b + 5] += z * z
+def _add_outer(st, b, x, y, z, w):
+    """``w v vᵀ`` into the six sums at ``st[b:b + 6]`` (xx xy xz yy yz zz)."""
+    st[b] += w * x * x
+    st[b + 1] += w * x * y
+    st[b + 2] += w * x * z
+    st[b + 3] += w * y * y
+    st[b + 4] += w * y * z
+    st[b + 5] += w * z * z
 
 
 @njit(cache=True)
@@ -362,6 +378,7 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
     dt = t - st[o + T_T_LAST] if st[o + T_HAVE] > 0.0 else 0.0
     st[o + T_T_LAST] = t
     keep = math.exp(-max(dt, 0.0) / MEMORY_S)
+    wf = min(max(dt, 0.0) * REF_FPS, MAX_FRAME_WEIGHT) if st[o + T_HAVE] > 0.0 else 1.0
     for j in range(T_W, T_PAIR + 7):        # floor, body, toe, bent-body and pair evidence
         st[o + j] *= keep
     ux, uy, uz = st[o + T_UP], st[o + T_UP + 1], st[o + T_UP + 2]
@@ -430,9 +447,9 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
                     band += BAND_SIGMAS * math.sqrt(max(var, 0.0))
                 if not still[j] or height[j] > band:
                     continue
-                _add_point(st, o + T_W, soles[j, 0], soles[j, 1], soles[j, 2])
+                _add_point(st, o + T_W, soles[j, 0], soles[j, 1], soles[j, 2], wf)
                 if j % 2 == 1:      # (left toe, right toe)
-                    _add_point(st, o + T_TOE, soles[j, 0], soles[j, 1], soles[j, 2])
+                    _add_point(st, o + T_TOE, soles[j, 0], soles[j, 1], soles[j, 2], wf)
             balanced = (still[0] or still[1]) and (still[2] or still[3])
         # --- the feet's pair: one foot's lowest point to the other's, while both stand on the
         # floor (at rest and low), or on the first frame (before any estimate: a person found
@@ -452,16 +469,16 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
             else:
                 ok = balanced and height[lo0] <= LOW_BAND and height[lo1] <= LOW_BAND
             if ok:
-                st[o + T_PAIR] += 1.0
-                _add_outer(st, o + T_PAIR + 1, dx, dy, dz)
+                st[o + T_PAIR] += wf
+                _add_outer(st, o + T_PAIR + 1, dx, dy, dz, wf)
     # --- the body's vertical: standing straight, or else balanced on both feet at rest.
     b = T_BODY if standing else (T_BENT if balanced else -1)
     v = body if standing else support
     if b >= 0:
-        st[o + b] += 1.0
-        st[o + b + 1] += v[0]
-        st[o + b + 2] += v[1]
-        st[o + b + 3] += v[2]
+        st[o + b] += wf
+        st[o + b + 1] += wf * v[0]
+        st[o + b + 2] += wf * v[1]
+        st[o + b + 3] += wf * v[2]
     # --- the estimate: the floor if it has enough, else the body, else none.
     ex, ey, ez = fx, fy, fz
     src = SRC_FLOOR

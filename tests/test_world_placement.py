@@ -15,10 +15,12 @@ from posebridge.core import landmarks as L
 from posebridge.core import tilt
 from posebridge.core.landmarks import LandmarkFrame
 from posebridge.core.skeleton import default_skeleton
+from posebridge.core import solver as S
 from posebridge.core.solver import Solver, SolverConfig
 from posebridge.protocols.vrm import load_avatar
 from solver_eval import FIXTURES
-from world_eval import Camera, measure, observe, scene, solve, summary
+from world_eval import (Camera, contact_slides, measure, observe, person_leg, resampled, scene, solve,
+                        solved_soles, summary)
 
 CLIPS = ("cmu_01_01", "mocapbank")
 MODES = {"live": (SolverConfig(), True), "offline": (SolverConfig(smoothing="offline"), False)}
@@ -46,14 +48,14 @@ def test_lean_and_root(skel, clip, pitch, mode):
     assert s["up.med"] <= 4.0, s
     assert s["root.med"] <= 0.03 and s["drift"] <= 0.05, s
     assert tilts[-1]["source"] == "floor"
-    # Feet: none below the floor; planted ones held (on this robot, whose pelvis is 0.5 m wide,
-    # a little less well than on human proportions: see test_feet_stay_planted). The lock lets go
-    # when the person's foot drifts, not the robot's: its unlocked foot swings further on a turn
-    # (released by that, live mocapbank slid 12–16 cm p95, offline CMU 11–12 cm; now 4.6–4.8 and
-    # 7.2–7.9 cm). Live on the walk the robot's median is still 3.4–3.6 cm (human proportions: 2.4–3.0).
+    # Feet: none below the floor; planted ones held, on this robot (its pelvis 0.5 m wide) as on
+    # human proportions. What plants and releases a foot is the person's: the drift (the robot's
+    # unlocked foot swings further on a turn: released by that, live mocapbank slid 12–16 cm p95,
+    # offline CMU 11–12 cm) and the speed (judged on the robot's foot, which moves while the
+    # person's stands, the lock took hold late and held the foot where it had got to: live on the
+    # walk median 3.4–3.6 cm, p95 10.6–11.1 cm; now 1.5–2.4 and 5.0–7.8 cm over three seeds).
     assert s["sink.max"] <= 0.02, s
-    assert s["slide.med"] <= (0.03 if not live else 0.04), s
-    assert s["slide.p95"] <= (0.10 if not live else 0.115), s
+    assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10, s
     assert today["slide.med"] > 0.05, today
     if pitch == 0.0:
         # A level camera: within 0.6° of today's (which knows it is level; live 3.25° against
@@ -187,20 +189,28 @@ def test_live_one_frame_at_a_time_equals_the_batch():
     assert np.abs(np.stack([p.rotations for p in poses]) - local).max() < 1e-12
 
 
-def test_recalibrate_re_estimates_without_a_jump():
+@pytest.mark.parametrize("clip, at", [("mocapbank", 200), ("cmu_01_01", 300)])
+def test_recalibrate_re_estimates_without_a_jump(clip, at):
     skel = default_skeleton()
-    sc = scene("mocapbank")
+    sc = scene(clip)
     seen = observe(sc, Camera(pitch_deg=20.0))
     s = Solver(skel, SolverConfig())
     frames = seen.frames(sc.t)
-    for f in frames[:200]:
+    for f in frames[:at]:
         s.solve(f)
     before = s.tilt
     s.recalibrate()
     assert s.tilt["pitch_deg"] == before["pitch_deg"]
-    for f in frames[200:]:
+    pitch = [before["pitch_deg"]]
+    for f in frames[at:]:
         s.solve(f)
+        pitch.append(s.tilt["pitch_deg"])
     assert s.tilt["source"] == "floor" and abs(s.tilt["pitch_deg"] - 20.0) <= 3.0
+    # It turns from where it was toward the fresh estimate at most at the fast rate per frame
+    # (the first estimate afresh is degrees off: turned to at once, it would jump; on the walk 4.8°).
+    dt = float(np.median(np.diff(sc.t)))
+    assert np.abs(np.diff(pitch)).max() <= tilt.FAST_DEG_S * dt + 0.05, np.abs(np.diff(pitch)).max()
+    assert np.abs(np.array(pitch) - before["pitch_deg"]).max() >= 1.5     # (the check can fail)
 
 
 def test_bad_camera_settings_are_refused():
@@ -238,6 +248,64 @@ def test_foot_lock_holds_planted_feet():
     off, _, _ = _run(skel, "cmu_01_01", 20.0, SolverConfig(foot_lock=False), True)
     assert on["slide.med"] < 0.8 * off["slide.med"], (on, off)
     assert on["sink.max"] <= 0.02 and off["sink.max"] <= 0.02       # (the hips rise either way)
+
+
+def test_feet_found_planted_are_held_while_the_tilt_settles_live():
+    """CMU 01_01 starts standing. Live at 35° (noise seed 1) the first estimate (the body's
+    vertical over the stance) is off by 5°, and in its first second the tilt turns 8° at the fast
+    rate: the whole body about the hips, the unlocked feet 12 cm. A foot found on the floor is held
+    from the first frame (there is no speed to judge by until FOOT_SPAN_S has passed), and the
+    speed that plants a foot is the person's with the tilt's turn taken out: the feet's first
+    contacts (the first 1.8 s) slide at most 3 cm (they slid 11–12 cm), and the walk's first
+    contact after the floor's estimate corrects the stance's by 4° (at 2.5 s) at most 6 cm (9)."""
+    skel = default_skeleton()
+    sc = scene("cmu_01_01")
+    seen = observe(sc, Camera(pitch_deg=35.0), seed=1)
+    local, hips, tilts = solve(skel, sc, seen, SolverConfig(), True)
+    assert max(d["pitch_deg"] for d in tilts[:30]) - min(d["pitch_deg"] for d in tilts[:30]) >= 6.0   # (it settles)
+    scale = Solver(skel, SolverConfig(smoothing="off"))._rig.rf[S.F_LEG_CHAIN] / person_leg(sc)
+    slides = contact_slides(sc, solved_soles(skel, local, hips) / scale)
+    first = [d for j, s0, d in slides if s0 <= 3]
+    assert len(first) >= 2 and max(d.max() for d in first) <= 0.03, [round(d.max(), 3) for d in first]
+    walk = [d for j, s0, d in slides if 65 <= s0 <= 75]
+    assert walk and max(d.max() for d in walk) <= 0.06, [round(d.max(), 3) for d in walk]
+
+
+@pytest.mark.parametrize("fps", [15.0, 60.0])
+def test_other_frame_rates(fps):
+    """The walk at 15 and 60 fps (the mocap resampled), live at 20°: the same bars. The tilt's
+    stillness test and the feet's speed look back over a time, not a count of frames (at 60 fps
+    the 8 frames the tilt kept were 0.13 s, under its 0.15 s: no sole point was ever still, no
+    floor, the tilt 3.1° off and the lean 4.1°; the feet's 12 frames were 0.18 s, under their
+    0.25 s: no foot was ever planted, slide p95 15.6 cm), and evidence counts per second (its
+    noise is correlated over time, not frame by frame)."""
+    skel = default_skeleton()
+    sc = resampled(scene("cmu_01_01"), fps)
+    seen = observe(sc, Camera(pitch_deg=20.0), seed=1)
+    local, hips, tilts = solve(skel, sc, seen, SolverConfig(), True)
+    s = summary(measure(skel, sc, seen, local, hips, tilts))
+    assert tilts[-1]["source"] == "floor" and s["tilt.med"] <= 1.5 and s["up.med"] <= 4.0, s
+    assert s["root.med"] <= 0.03 and s["drift"] <= 0.05, s
+    assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10 and s["sink.max"] <= 0.02, s
+
+
+def test_a_past_foot_is_placed_by_the_tilt_of_now():
+    """solver._foot_then: the person's foot of an earlier frame, levelled then by that frame's up,
+    is placed as today's up would level it (the same camera-frame foot, the same hips): a tilt
+    that turns does not move a foot that stands."""
+    rig = Solver(default_skeleton(), SolverConfig())._rig
+    m = rig.rf[S.F_SIGN:S.F_SIGN + 3]
+    cam = np.array([0.12, 0.85, -0.2])          # the foot from the mid-hip, camera frame (y down)
+    hips = (0.3, 0.9, -1.2)
+    st = np.zeros(S.FOOT_ROW + 1)
+    for then, now in (((10.0, 1.0), (10.0, 1.0)), ((32.0, 0.0), (40.0, -1.5)), ((0.0, 0.0), (35.0, 3.0))):
+        u0, u1 = tilt.up_from_pitch_roll(*then), tilt.up_from_pitch_roll(*now)
+        st[1:4], st[4:7] = hips, u0
+        st[7:10] = m * np.array(tilt.level(u0, *cam))
+        got = np.array(S._foot_then(rig.rf, st, 0, tuple(u1)))
+        want = np.array(hips) + m * np.array(tilt.level(u1, *cam))
+        assert np.abs(got - want).max() < 1e-12, (then, now, got, want)
+    assert np.allclose(tilt.unlevel(u1, *tilt.level(u1, *cam)), cam, atol=1e-12)
 
 
 @pytest.mark.parametrize("pitch", [0.0, 20.0, 35.0])
@@ -375,9 +443,9 @@ def test_raised_heels_are_left_off_the_floor():
         heels = toes + np.array([0.0, -rise, 0.26])
         st = np.zeros(tilt.T_SIZE)
         for j, p in enumerate(np.concatenate((toes, heels)) + rng.normal(0, 0.005, (2 * n, 3))):
-            tilt._add_point(st, tilt.T_W, *p)
+            tilt._add_point(st, tilt.T_W, *p, 1.0)
             if j < n:
-                tilt._add_point(st, tilt.T_TOE, *p)
+                tilt._add_point(st, tilt.T_TOE, *p, 1.0)
         return [np.array(f(st, o, 0.0, -1.0, 0.0)[:3]) for f, o in
                 ((lambda *a: tilt._floor(*a, True), 0), (tilt._floor_normal, 0), (tilt._plane, tilt.T_TOE))]
 

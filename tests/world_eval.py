@@ -79,6 +79,17 @@ def scene(clip: str = "cmu_01_01") -> Scene:
     return _grounded(clip, m.t, m.points + hips[:, None, :], hips)
 
 
+def resampled(sc: Scene, fps: float) -> Scene:
+    """The scene at another frame rate (the landmarks and the hips linearly interpolated; the
+    true contacts judged again at the new rate)."""
+    t = np.arange(0.0, sc.t[-1] - sc.t[0] + 1e-9, 1.0 / fps) + sc.t[0]
+
+    def at(a: np.ndarray) -> np.ndarray:
+        flat = a.reshape(len(sc.t), -1)
+        return np.stack([np.interp(t, sc.t, flat[:, i]) for i in range(flat.shape[1])], 1).reshape((len(t),) + a.shape[1:])
+    return _grounded(f"{sc.name}@{fps:g}", t, at(sc.points), at(sc.hips))
+
+
 def _grounded(clip: str, t: np.ndarray, pts: np.ndarray, hips: np.ndarray) -> Scene:
     """The scene with its floor moved to y = 0 and the true contacts of :data:`SOLES`."""
     pts = pts.copy()
@@ -205,22 +216,32 @@ def measure(skel: Skeleton, sc: Scene, seen: Seen, local: np.ndarray, hips: np.n
     n = max(1, int(round(1.0 / np.median(np.diff(sc.t)))))
     d = (track - true)[:, [0, 2]]
     out["drift"] = np.array([np.linalg.norm(np.median(d[-n:], axis=0) - np.median(d[:n], axis=0))])
-    # Feet: the solved heels and toes in the avatar's world (scaled back to the person).
+    feet = solved_soles(skel, local, hips) / scale
+    slide = [d for _, _, d in contact_slides(sc, feet)]
+    out["slide"] = np.concatenate(slide) if slide else np.zeros(1)
+    floor = skel.markers[list(SOLES), 1].mean() / scale     # the rest soles' height: the avatar's floor
+    out["sink"] = np.maximum(0.0, floor - feet[..., 1]).ravel()
+    return out
+
+
+def solved_soles(skel: Skeleton, local: np.ndarray, hips: np.ndarray) -> np.ndarray:
+    """``(N, 4, 3)``: the solved heels and toes (:data:`SOLES`) in the avatar's world (metres)."""
     rot, pos = forward_kinematics(skel, local, hips)
-    feet = landmarks_from_world(skel, rot, pos)[:, SOLES] / scale
-    slide = []
+    return landmarks_from_world(skel, rot, pos)[:, SOLES]
+
+
+def contact_slides(sc: Scene, feet: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
+    """Each true contact of the scene: ``(sole point j of SOLES, first frame, how far the solved
+    point ``feet[:, j]`` moved across the floor from where it was on that frame, per frame)``."""
+    out = []
     for j in range(4):
         c = sc.contact[:, j]
-        start = np.flatnonzero(c & ~np.concatenate(([False], c[:-1])))
-        for s0 in start:
+        for s0 in np.flatnonzero(c & ~np.concatenate(([False], c[:-1]))):
             e = s0
             while e + 1 < len(c) and c[e + 1]:
                 e += 1
             seg = feet[s0:e + 1, j]
-            slide.append(np.linalg.norm((seg - seg[0])[:, [0, 2]], axis=-1))
-    out["slide"] = np.concatenate(slide) if slide else np.zeros(1)
-    floor = skel.markers[list(SOLES), 1].mean() / scale     # the rest soles' height: the avatar's floor
-    out["sink"] = np.maximum(0.0, floor - feet[..., 1]).ravel()
+            out.append((j, int(s0), np.linalg.norm((seg - seg[0])[:, [0, 2]], axis=-1)))
     return out
 
 
