@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 
+from posebridge.core import tilt
 from posebridge.ws_policy import Policy
 from test_run import EXE, Receiver, _env, _get, _read_banner, _start, _stop
 from world_eval import write_walk
@@ -71,6 +72,7 @@ def test_calibrate_restarts_the_estimate_of_a_running_daemon(tmp_path, walk):
     p, rx, base, port = _daemon(tmp_path, walk, "--duration", "20")
     try:
         before = _wait_status(base, lambda s: s["camera"]["tilt"]["floor_points"] >= 150, 10.0)
+        t_before = time.monotonic()
         # The route: POST only, and the token like every other route.
         assert _post(f"{base}/calibrate")[0] == HTTPStatus.FORBIDDEN
         with pytest.raises(urllib.error.HTTPError) as got:
@@ -79,6 +81,7 @@ def test_calibrate_restarts_the_estimate_of_a_running_daemon(tmp_path, walk):
         assert _status(base)["counters"].get("recalibrated", 0) == 0   # refused requests did nothing
         r = _calibrate_cli(tmp_path, "--port", str(port), "--token", TOKEN)
         right_after = _status(base)
+        elapsed = time.monotonic() - t_before
         # The new estimate converges again: the soles on the floor, the true pitch (its first floor
         # estimates, from the first few steps, may be off by several degrees).
         again = _wait_status(base, lambda s: s["camera"]["tilt"]["source"] == "floor"
@@ -94,11 +97,14 @@ def test_calibrate_restarts_the_estimate_of_a_running_daemon(tmp_path, walk):
     line, = r.stdout.strip().splitlines()
     assert "recalibrating" in line and "pitch" in line, line
     # Restarted: counted once, the floor evidence forgotten (it counts afresh from zero), and the
-    # applied tilt has not jumped away from the one before.
+    # applied tilt has not jumped away from the one before: it turns toward the new estimate at
+    # most at the fast rate (the replay is paced: its time is the wall clock's) over the time the
+    # calibrate command and the two status reads took.
     assert right_after["counters"]["recalibrated"] == 1, right_after["counters"]
     assert right_after["camera"]["tilt"]["floor_points"] < before["camera"]["tilt"]["floor_points"] / 2, \
         (before["camera"], right_after["camera"])
-    assert abs(right_after["camera"]["tilt"]["pitch_deg"] - before["camera"]["tilt"]["pitch_deg"]) < 6.0
+    turned = abs(right_after["camera"]["tilt"]["pitch_deg"] - before["camera"]["tilt"]["pitch_deg"])
+    assert turned <= tilt.FAST_DEG_S * elapsed + 1.0, (turned, elapsed)
     assert again["camera"]["tilt"]["source"] == "floor", again["camera"]
     assert abs(again["camera"]["tilt"]["pitch_deg"] - 20.0) <= 4.0, again["camera"]
     answer = json.loads(body)
