@@ -81,6 +81,36 @@ def _feet(t: np.ndarray, stance: np.ndarray) -> dict[str, np.ndarray]:
     return out
 
 
+def place_leg(skel: Skeleton, q: np.ndarray, rot: np.ndarray, pos: np.ndarray, side: str,
+              ankle: np.ndarray, foot_w: np.ndarray, pole: np.ndarray) -> None:
+    """Analytic two-bone IK, in place on ``q`` (local rotations ``(N, B, 4)``): the ``side`` leg's
+    upper and lower leg turned so the ankle reaches ``ankle`` ``(N, 3)`` (world, metres; at most
+    99.5 % of the leg's length away) with the knee bending toward ``pole`` ``(N, 3)`` (the foot's
+    heading), and the foot bone's world rotation set to ``foot_w`` ``(N, 4)``. ``rot, pos``: the
+    posed skeleton's world rotations and positions (:func:`forward_kinematics`), for the hip."""
+    ix = skel.index
+    ul, ll, ft = ix[f"{side}UpperLeg"], ix[f"{side}LowerLeg"], ix[f"{side}Foot"]
+    hip = pos[:, ul]
+    l1 = np.linalg.norm(skel.rest[ll] - skel.rest[ul])
+    l2 = np.linalg.norm(skel.rest[ft] - skel.rest[ll])
+    d = ankle - hip
+    dist = np.minimum(np.linalg.norm(d, axis=-1), 0.995 * (l1 + l2))
+    dn = d / np.linalg.norm(d, axis=-1, keepdims=True)
+    pole = pole - dn * np.sum(pole * dn, -1, keepdims=True)
+    pole /= np.linalg.norm(pole, axis=-1, keepdims=True)
+    a = (l1 * l1 - l2 * l2 + dist * dist) / (2.0 * dist)        # along hip → ankle to the knee's foot
+    h = np.sqrt(np.maximum(l1 * l1 - a * a, 0.0))
+    knee = hip + dn * a[:, None] + pole * h[:, None]
+    ankle = hip + dn * dist[:, None]
+    fwd_rest = Z
+    w_ul = _aim(skel.rest[ll] - skel.rest[ul], fwd_rest, knee - hip, pole)
+    w_ll = _aim(skel.rest[ft] - skel.rest[ll], fwd_rest, ankle - knee, pole)
+    parent = rot[:, skel.parents[ul]]
+    q[:, ul] = quat.mul(quat.conj(parent), w_ul)
+    q[:, ll] = quat.mul(quat.conj(w_ul), w_ll)
+    q[:, ft] = quat.mul(quat.conj(w_ll), foot_w)
+
+
 def boxing_local(skel: Skeleton, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``(local (N, B, 4), hips_position (N, 3))`` of the script on ``skel``."""
     n, ix = len(t), skel.index
@@ -127,33 +157,14 @@ def boxing_local(skel: Skeleton, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     rot, pos = forward_kinematics(skel, q, hips_pos)
     feet = _feet(t, stance)
     for s, out_deg in (("left", 0.0), ("right", -20.0)):
-        ul, ll, ft = ix[f"{s}UpperLeg"], ix[f"{s}LowerLeg"], ix[f"{s}Foot"]
+        ft = ix[f"{s}Foot"]
         toe_lm = getattr(L, f"{s.upper()}_FOOT_INDEX")
         heading = _rot(Y, np.full(n, STANCE_YAW_DEG + out_deg))
         raise_deg = 12.0 - 3.0 * np.cos(2.0 * np.pi * BOUNCE_HZ * t)      # 9–15°
         foot_w = quat.mul(heading, _rot(X, raise_deg))
         toe_rel = skel.markers[toe_lm] - skel.rest[ft]
         ankle = feet[s] + np.array([0.0, skel.markers[toe_lm, 1], 0.0]) - quat.rotate(foot_w, toe_rel)
-        hip = pos[:, ul]
-        l1 = np.linalg.norm(skel.rest[ll] - skel.rest[ul])
-        l2 = np.linalg.norm(skel.rest[ft] - skel.rest[ll])
-        d = ankle - hip
-        dist = np.minimum(np.linalg.norm(d, axis=-1), 0.995 * (l1 + l2))
-        dn = d / np.linalg.norm(d, axis=-1, keepdims=True)
-        pole = quat.rotate(heading, Z)
-        pole = pole - dn * np.sum(pole * dn, -1, keepdims=True)
-        pole /= np.linalg.norm(pole, axis=-1, keepdims=True)
-        a = (l1 * l1 - l2 * l2 + dist * dist) / (2.0 * dist)        # along hip → ankle to the knee's foot
-        h = np.sqrt(np.maximum(l1 * l1 - a * a, 0.0))
-        knee = hip + dn * a[:, None] + pole * h[:, None]
-        ankle = hip + dn * dist[:, None]
-        fwd_rest = Z
-        w_ul = _aim(skel.rest[ll] - skel.rest[ul], fwd_rest, knee - hip, pole)
-        w_ll = _aim(skel.rest[ft] - skel.rest[ll], fwd_rest, ankle - knee, pole)
-        parent = rot[:, skel.parents[ul]]
-        q[:, ul] = quat.mul(quat.conj(parent), w_ul)
-        q[:, ll] = quat.mul(quat.conj(w_ul), w_ll)
-        q[:, ft] = quat.mul(quat.conj(w_ll), foot_w)
+        place_leg(skel, q, rot, pos, s, ankle, foot_w, quat.rotate(heading, Z))
     return quat.normalize(q), hips_pos
 
 

@@ -53,8 +53,8 @@ class Scene:
 
 
 #: The clips :func:`scene` knows: the mocap of ``solver_eval.RIGS`` (CMU 01_01 walks, mocapbank
-#: crouches) and the synthetic boxing clip (tests/world_boxing.py).
-CLIPS = ("cmu_01_01", "mocapbank", "boxing")
+#: crouches), the synthetic boxing clip (tests/world_boxing.py) and dance clip (tests/world_dance.py).
+CLIPS = ("cmu_01_01", "mocapbank", "boxing", "dance")
 
 
 @lru_cache(maxsize=None)
@@ -64,6 +64,10 @@ def scene(clip: str = "cmu_01_01") -> Scene:
     if clip == "boxing":
         from world_boxing import boxing_points
         t, pts, hips = boxing_points()
+        return _grounded(clip, t, pts, hips)
+    if clip == "dance":
+        from world_dance import dance_points
+        t, pts, hips = dance_points()
         return _grounded(clip, t, pts, hips)
     from posebridge.protocols.bvh import read_bvh
 
