@@ -171,9 +171,15 @@ def boxing_local(skel: Skeleton, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]
 def boxing_points(skel: Skeleton | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(t (N,), points (N, 33, 3), hips (N, 3))``: the boxing script's landmarks on ``skel``
     (default: the default skeleton, human proportions) and its mid-hip, VRM1 world."""
-    skel = skel or default_skeleton()
-    t = np.arange(int(round(SECONDS * FPS))) / FPS
-    local, hips_pos = boxing_local(skel, t)
+    return scripted_points(boxing_local, skel or default_skeleton(), SECONDS, FPS)
+
+
+def scripted_points(local_of, skel: Skeleton, seconds: float, fps: float
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(t, points (N, 33, 3), mid-hip (N, 3))`` of a script ``local_of(skel, t) -> (local,
+    hips_position)`` posed on ``skel`` by forward kinematics, ``seconds`` long at ``fps``."""
+    t = np.arange(int(round(seconds * fps))) / fps
+    local, hips_pos = local_of(skel, t)
     rot, pos = forward_kinematics(skel, local, hips_pos)
     pts = landmarks_from_world(skel, rot, pos)
     mid = 0.5 * (pts[:, L.LEFT_HIP] + pts[:, L.RIGHT_HIP])

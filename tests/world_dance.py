@@ -32,8 +32,8 @@ import numpy as np
 
 from posebridge.core import landmarks as L
 from posebridge.core import quat
-from posebridge.core.skeleton import Skeleton, default_skeleton, forward_kinematics, landmarks_from_world
-from world_boxing import _ease, _rot, place_leg
+from posebridge.core.skeleton import Skeleton, default_skeleton, forward_kinematics
+from world_boxing import _ease, _rot, place_leg, scripted_points
 
 X, Y, Z = np.eye(3)
 FPS, SECONDS = 30.0, 14.5
@@ -243,10 +243,4 @@ def dance_local(skel: Skeleton, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def dance_points(skel: Skeleton | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(t (N,), points (N, 33, 3), hips (N, 3))``: the dance script's landmarks on ``skel``
     (default: the default skeleton, human proportions) and its mid-hip, VRM1 world."""
-    skel = skel or default_skeleton()
-    t = np.arange(int(round(SECONDS * FPS))) / FPS
-    local, hips_pos = dance_local(skel, t)
-    rot, pos = forward_kinematics(skel, local, hips_pos)
-    pts = landmarks_from_world(skel, rot, pos)
-    mid = 0.5 * (pts[:, L.LEFT_HIP] + pts[:, L.RIGHT_HIP])
-    return t, pts, mid
+    return scripted_points(dance_local, skel or default_skeleton(), SECONDS, FPS)
