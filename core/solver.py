@@ -282,13 +282,13 @@ S_LEG_N = _s.add(1)                     # …over this many frames
 S_HIPS_XZ = _s.add(2)                   # the hips' place on the floor, last frame out (VRM1, m)
 #: Per foot: planted (1.0), the lock's blend weight, where it was planted (3: the sole point that
 #: touched, FOOT_J: 0 heel, 1 toe), how many frames were pushed to its past, where the person's own
-#: foot was planted (FOOT_PERSON: x, z, the avatar's world and scale), when its run of frames
-#: began (FOOT_T0: after a gap there is no past), and its last unlocked place over the last
-#: FOOT_RING frames (FOOT_ROW each, oldest overwritten: time, the hips bone, the tilt's up vector
-#: then, the person's foot from the mid-hip, the avatar's heel and toe); then the time of the last frame
-#: the feet saw. (FOOT_RING covers FOOT_SPAN_MAX_S at up to 75 fps.)
-FOOT_RING, FOOT_ROW = 32, 16
-FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PERSON, FOOT_T0, FOOT_PAST = 0, 1, 2, 5, 6, 7, 9, 10
+#: foot was planted (FOOT_PERSON: camera frame, metres), when its run of frames began (FOOT_T0:
+#: after a gap there is no past), and its past over the last FOOT_RING frames (FOOT_ROW each,
+#: oldest overwritten: time, the person's foot in the camera frame, the avatar's unlocked heel and
+#: toe); then the time of the last frame the feet saw. (FOOT_RING covers FOOT_SPAN_MAX_S at up to
+#: 75 fps.)
+FOOT_RING, FOOT_ROW = 32, 10
+FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PERSON, FOOT_T0, FOOT_PAST = 0, 1, 2, 5, 6, 7, 10, 11
 FOOT_LEN = FOOT_PAST + FOOT_ROW * FOOT_RING
 S_FOOT = _s.add(2 * FOOT_LEN)
 S_T_FOOT = _s.add(1)
@@ -369,8 +369,10 @@ MOTION_ROOT = 1.0
 CONTACT_IN_M, CONTACT_IN_SPEED = 0.03, 0.3
 CONTACT_OUT_M, CONTACT_OUT_SPEED, CONTACT_DRIFT_M = 0.06, 1.0, 0.2
 #: …and where the avatar's own foot, unlocked, strays this far from the anchor (metres: its legs
-#: cannot hold it there without twisting).
-CONTACT_REACH_M = 0.4
+#: cannot hold it there without twisting). An avatar whose pelvis is wider than the person's swings
+#: its unlocked foot about the planted one as the person turns on it: a hip 0.25 m out, a quarter
+#: turn, 0.4 m (at 0.4 the robot VRM's planted foot was let go mid-turn and planted 23 cm away).
+CONTACT_REACH_M = 0.6
 FOOT_BLEND_S = 0.075
 #: A live foot jitters by a centimetre or two a frame (0.3–0.6 m/s at 30 fps): its speed is judged
 #: over at least this long (and at most FOOT_SPAN_MAX_S), from where it was then to where it is now.
@@ -1240,6 +1242,7 @@ def _solve_z(rf, ri, st, t, z, tracked, seen, out):
         y = max(y, rf[F_GROUND_OFFSET] - _lowest_sole(rf, ri, out))
         if ri[I_FOOT_LOCK]:
             hips = (st[S_HIPS_XZ], y, st[S_HIPS_XZ + 1])
+            u = _v3(st, S_TILT + tilt.T_UP)
             dt = t - st[S_T_FOOT]
             st[S_T_FOOT] = t
             # Each foot's height above the floor as the person's landmarks show it (their lowest sole
@@ -1258,29 +1261,29 @@ def _solve_z(rf, ri, st, t, z, tracked, seen, out):
                 person = (min(up[2 * k], up[2 * k + 1]) - lowest) * scale if h > -math.inf else math.inf
                 if not (up[2 * k] > -math.inf and up[2 * k + 1] > -math.inf):
                     person = math.inf     # (a foot not seen whole: never planted by it)
-                # The person's own foot on the floor (its heel and toe's midpoint; the avatar's
-                # world and scale): how far it drifts is the person's, whatever the avatar's legs.
-                # Whether it stands still is the person's too: an avatar of other proportions
-                # (a wider pelvis, other legs) moves its unlocked foot while the person's stands.
+                # The person's own foot (its heel and toe's midpoint) where the camera sees it
+                # (metres, camera frame: the root plus the landmarks turned back from level):
+                # whether it stands still and how far it drifts are the person's, whatever the
+                # avatar's legs (a wider pelvis, other lengths move its unlocked foot while the
+                # person's stands), the tilt still settling or the first frame's place refitted.
                 a, b = ri[I_FOOT_VIS + 2 * k], ri[I_FOOT_VIS + 2 * k + 1]
-                rel = (rf[F_SIGN] * scale * 0.5 * (X[a, 0] + X[b, 0]), rf[F_SIGN + 1] * scale * 0.5 * (X[a, 1] + X[b, 1]),
-                       rf[F_SIGN + 2] * scale * 0.5 * (X[a, 2] + X[b, 2]))
-                _foot_lock(rf, ri, st, k, t, hips, dt, person, rel, out)
+                fx, fy, fz = tilt.unlevel(u, 0.5 * (X[a, 0] + X[b, 0]), 0.5 * (X[a, 1] + X[b, 1]), 0.5 * (X[a, 2] + X[b, 2]))
+                foot = (z[Z_ROOT] + fx, z[Z_ROOT + 1] + fy, z[Z_ROOT + 2] + fz)
+                _foot_lock(rf, ri, st, k, t, hips, u, dt, person, foot, out)
             y = max(y, rf[F_GROUND_OFFSET] - _lowest_sole(rf, ri, out))
     return True, t, tracked, y
 
 
 @njit(cache=True)
-def _foot_lock(rf, ri, st, k, t, hips, dt, person, rel, out):
+def _foot_lock(rf, ri, st, k, t, hips, u, dt, person, foot, out):
     """Leg ``k`` (0 left, 1 right): contact in or out (``CONTACT_*``), and while planted the foot
     held where it landed: the knee's hinge angle set for the hip → ankle distance (law of cosines),
     then the thigh swung (smallest rotation) to point the ankle at its anchor, so the knee stays in
     its hinge plane; the foot keeps its world orientation. ``hips``: the hips bone's position,
-    ``person``: the foot's height above the floor as the landmarks show it (metres, the avatar's
-    scale; the contact's height is the lower of that and the avatar's own), ``rel``: the person's
-    foot (its heel and toe's midpoint) from the mid-hip (VRM1 axes, the avatar's scale): its speed
-    and drift are what plant and release the foot (an avatar of other proportions, a wider pelvis,
-    swings its unlocked foot further on a turn, and moves it while the person's stands),
+    ``u``: the tilt's up vector in use, ``person``: the foot's height above the floor as the
+    landmarks show it (metres, the avatar's scale; the contact's height is the lower of that and
+    the avatar's own), ``foot``: the person's foot (its heel and toe's midpoint) in the camera
+    frame (metres): its speed and drift (levelled by ``u``) are what plant and release the foot,
     ``out (B, 4)`` the local rotations, changed in place."""
     b = I_LIMB_BONES + 3 * (k + 2)
     iu, il, iff = ri[b], ri[b + 1], ri[b + 2]
@@ -1301,9 +1304,6 @@ def _foot_lock(rf, ri, st, k, t, hips, dt, person, rel, out):
     kk = int(st[f + FOOT_K]) if fresh else 0
     if kk == 0:
         st[f + FOOT_T0] = t
-    u = _v3(st, S_TILT + tilt.T_UP)
-    foot = _axpy(1.0, rel, hips)        # the person's foot, on the avatar's hips
-    px, pz = foot[0], foot[2]
     speed = math.inf
     for back in range(1, min(kk, FOOT_RING - 1) + 1):
         r = f + FOOT_PAST + FOOT_ROW * ((kk - back) % FOOT_RING)
@@ -1311,16 +1311,14 @@ def _foot_lock(rf, ri, st, k, t, hips, dt, person, rel, out):
         if span > FOOT_SPAN_MAX_S:
             break
         if span >= FOOT_SPAN_S:
-            d = _axpy(-1.0, _foot_then(rf, st, r, u), foot)
+            d = _axpy(-1.0, _v3(st, r + 1), foot)
             speed = math.sqrt(_dot(d, d)) / span
             break
     r = f + FOOT_PAST + FOOT_ROW * (kk % FOOT_RING)
     st[r] = t
-    _put3(st, r + 1, hips)
-    _put3(st, r + 4, u)
-    _put3(st, r + 7, rel)
-    _put3(st, r + 10, heel)
-    _put3(st, r + 13, toe)
+    _put3(st, r + 1, foot)
+    _put3(st, r + 4, heel)
+    _put3(st, r + 7, toe)
     st[f + FOOT_K] = kk + 1
     judged = speed < math.inf
     # The first FOOT_SPAN_S of a run (the first frames, or after a gap) have no speed to judge by:
@@ -1331,18 +1329,21 @@ def _foot_lock(rf, ri, st, k, t, hips, dt, person, rel, out):
     # The point that touched, where the foot is now (its world orientation as solved).
     off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * int(st[f + FOOT_J])))
     if st[f + FOOT_LOCKED] > 0.0:
+        if starting and not judged:     # (not yet known to stand: how far it drifts counts from
+            _put3(st, f + FOOT_PERSON, foot)    # where it is when its speed can first be judged)
         a = _axpy(-1.0, _v3(st, f + FOOT_ANCHOR), _axpy(1.0, off, ankle))
-        drift = math.hypot(px - st[f + FOOT_PERSON], pz - st[f + FOOT_PERSON + 1])
+        dx, _, dz = tilt.level(u, *_axpy(-1.0, _v3(st, f + FOOT_PERSON), foot))
+        drift = math.hypot(dx, dz)
         if (not judged and not starting) or speed > CONTACT_OUT_SPEED and judged or height > CONTACT_OUT_M or \
                 drift > CONTACT_DRIFT_M or math.sqrt(_dot(a, a)) > CONTACT_REACH_M:
             st[f + FOOT_LOCKED] = 0.0
     elif height < CONTACT_IN_M and speed < CONTACT_IN_SPEED or starting and not judged and height < CONTACT_OUT_M:
         st[f + FOOT_LOCKED] = 1.0
         st[f + FOOT_J] = jlow
-        st[f + FOOT_PERSON], st[f + FOOT_PERSON + 1] = px, pz
+        _put3(st, f + FOOT_PERSON, foot)
         off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * jlow))
-        r = _landed(rf, st, f, kk + 1, u)
-        _put3(st, f + FOOT_ANCHOR, _v3(st, r + 10 + 3 * jlow))
+        r = _landed(st, f, kk + 1, u)
+        _put3(st, f + FOOT_ANCHOR, _v3(st, r + 4 + 3 * jlow))
     step = max(dt, 0.0) / FOOT_BLEND_S if fresh else 1.0
     w = st[f + FOOT_W]
     w = min(w + step, 1.0) if st[f + FOOT_LOCKED] > 0.0 else max(w - step, 0.0)
@@ -1397,38 +1398,25 @@ def _foot_lock(rf, ri, st, k, t, hips, dt, person, rel, out):
 
 
 @njit(cache=True)
-def _foot_then(rf, st, r, u):
-    """The person's foot of the foot's past at row ``r`` (on the avatar's hips then, its world and
-    scale, metres) as the tilt in use now, ``u``, would have placed it: turned from that frame's
-    up to ``u``. A tilt still settling turns the whole body about the hips (1° moves a foot
-    1.5 cm); the foot's speed must not count that as the foot moving."""
-    m = (rf[F_SIGN], rf[F_SIGN + 1], rf[F_SIGN + 2])     # (VRM1 ↔ camera axes: a sign per axis)
-    x, y, z = tilt.unlevel(_v3(st, r + 4), m[0] * st[r + 7], m[1] * st[r + 8], m[2] * st[r + 9])
-    x, y, z = tilt.level(u, x, y, z)
-    return st[r + 1] + m[0] * x, st[r + 2] + m[1] * y, st[r + 3] + m[2] * z
-
-
-@njit(cache=True)
-def _landed(rf, st, f, kk, u):
+def _landed(st, f, kk, u):
     """The row of the foot's past (its sole points: the avatar's world, metres) when the foot came
     to rest: the contact is judged over FOOT_SPAN_S and more, so by the time the lock takes hold
     the unlocked foot has followed the solve's leg error, the avatar's other proportions and the
     settling tilt for a few frames (centimetres, while the person's foot stood); the lock holds
-    the foot where it landed, not where it got to. Back from the newest of the ``kk`` frames of the foot's past, the oldest
-    of an unbroken run in which the person's foot (:func:`_foot_then`, the tilt's turn taken out)
-    stood where it stands now (within LAND_NEAR_M across the floor, LAND_RISE_M up), at most
+    the foot where it landed, not where it got to. Back from the newest of the ``kk`` frames of
+    the foot's past, the oldest of an unbroken run in which the person's foot stood where it
+    stands now (levelled by ``u``: within LAND_NEAR_M across the floor, LAND_RISE_M up), at most
     LAND_BACK_S back. (Within a distance of now, not a speed from frame to frame: a live foot
     jitters by a centimetre or two a frame.)"""
     r1 = f + FOOT_PAST + FOOT_ROW * ((kk - 1) % FOOT_RING)
     best = r1
     t1 = st[r1]
-    now = _foot_then(rf, st, r1, u)
     for back in range(2, min(kk, FOOT_RING) + 1):
         r = f + FOOT_PAST + FOOT_ROW * ((kk - back) % FOOT_RING)
         if st[r] >= st[best] or t1 - st[r] > LAND_BACK_S:
             break
-        a = _foot_then(rf, st, r, u)
-        if a[1] > now[1] + LAND_RISE_M or math.hypot(a[0] - now[0], a[2] - now[2]) > LAND_NEAR_M:
+        dx, dy, dz = tilt.level(u, *_axpy(-1.0, _v3(st, r1 + 1), _v3(st, r + 1)))
+        if -dy > LAND_RISE_M or math.hypot(dx, dz) > LAND_NEAR_M:      # (up is −y)
             break
         best = r
     return best

@@ -289,23 +289,17 @@ def test_other_frame_rates(fps):
     assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10 and s["sink.max"] <= 0.02, s
 
 
-def test_a_past_foot_is_placed_by_the_tilt_of_now():
-    """solver._foot_then: the person's foot of an earlier frame, levelled then by that frame's up,
-    is placed as today's up would level it (the same camera-frame foot, the same hips): a tilt
-    that turns does not move a foot that stands."""
-    rig = Solver(default_skeleton(), SolverConfig())._rig
-    m = rig.rf[S.F_SIGN:S.F_SIGN + 3]
-    cam = np.array([0.12, 0.85, -0.2])          # the foot from the mid-hip, camera frame (y down)
-    hips = (0.3, 0.9, -1.2)
-    st = np.zeros(S.FOOT_ROW + 1)
-    for then, now in (((10.0, 1.0), (10.0, 1.0)), ((32.0, 0.0), (40.0, -1.5)), ((0.0, 0.0), (35.0, 3.0))):
-        u0, u1 = tilt.up_from_pitch_roll(*then), tilt.up_from_pitch_roll(*now)
-        st[1:4], st[4:7] = hips, u0
-        st[7:10] = m * np.array(tilt.level(u0, *cam))
-        got = np.array(S._foot_then(rig.rf, st, 0, tuple(u1)))
-        want = np.array(hips) + m * np.array(tilt.level(u1, *cam))
-        assert np.abs(got - want).max() < 1e-12, (then, now, got, want)
-    assert np.allclose(tilt.unlevel(u1, *tilt.level(u1, *cam)), cam, atol=1e-12)
+def test_unlevel_turns_back_what_level_turned():
+    """tilt.unlevel: the level frame's vector back in the camera frame whose up is u (the solver
+    takes the person's foot back to the camera frame with it: where the camera saw it, which no
+    tilt estimate moves), the inverse of tilt.level, and up itself goes to (0, −1, 0) and back."""
+    v = np.array([0.12, 0.85, -0.2])
+    for pitch, roll in ((0.0, 0.0), (10.0, 1.0), (35.0, -3.0), (60.0, 8.0)):
+        u = tilt.up_from_pitch_roll(pitch, roll)
+        assert np.allclose(tilt.unlevel(u, *tilt.level(u, *v)), v, atol=1e-12)
+        assert np.allclose(tilt.level(u, *tilt.unlevel(u, *v)), v, atol=1e-12)
+        assert np.allclose(tilt.unlevel(u, 0.0, -1.0, 0.0), u, atol=1e-12)
+        assert np.isclose(np.linalg.norm(tilt.unlevel(u, *v)), np.linalg.norm(v))
 
 
 @pytest.mark.parametrize("pitch", [0.0, 20.0, 35.0])
