@@ -282,13 +282,13 @@ S_LEG_N = _s.add(1)                     # …over this many frames
 S_HIPS_XZ = _s.add(2)                   # the hips' place on the floor, last frame out (VRM1, m)
 #: Per foot: planted (1.0), the lock's blend weight, where it was planted (3: the sole point that
 #: touched, FOOT_J: 0 heel, 1 toe), how many frames were pushed to its past, where the person's own
-#: foot was planted (FOOT_PERSON: camera frame, metres), when its run of frames began (FOOT_T0:
+#: foot was planted (FOOT_PERSON: its heel and toe, camera frame, metres), when its run of frames began (FOOT_T0:
 #: after a gap there is no past), and its past over the last FOOT_RING frames (FOOT_ROW each,
 #: oldest overwritten: time, the person's foot in the camera frame, the avatar's unlocked heel and
 #: toe); then the time of the last frame the feet saw. (FOOT_RING covers FOOT_SPAN_MAX_S at up to
 #: 75 fps.)
 FOOT_RING, FOOT_ROW = 32, 10
-FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PERSON, FOOT_T0, FOOT_PAST = 0, 1, 2, 5, 6, 7, 10, 11
+FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PERSON, FOOT_T0, FOOT_PAST = 0, 1, 2, 5, 6, 7, 13, 14
 FOOT_LEN = FOOT_PAST + FOOT_ROW * FOOT_RING
 S_FOOT = _s.add(2 * FOOT_LEN)
 S_T_FOOT = _s.add(1)
@@ -1266,24 +1266,29 @@ def _solve_z(rf, ri, st, t, z, tracked, seen, out):
                 # whether it stands still and how far it drifts are the person's, whatever the
                 # avatar's legs (a wider pelvis, other lengths move its unlocked foot while the
                 # person's stands), the tilt still settling or the first frame's place refitted.
-                a, b = ri[I_FOOT_VIS + 2 * k], ri[I_FOOT_VIS + 2 * k + 1]
-                fx, fy, fz = tilt.unlevel(u, 0.5 * (X[a, 0] + X[b, 0]), 0.5 * (X[a, 1] + X[b, 1]), 0.5 * (X[a, 2] + X[b, 2]))
-                foot = (z[Z_ROOT] + fx, z[Z_ROOT + 1] + fy, z[Z_ROOT + 2] + fz)
-                _foot_lock(rf, ri, st, k, t, hips, u, dt, person, foot, out)
+                sole_pts = np.empty((2, 3))      # (its heel, its toe)
+                for j in range(2):
+                    a = ri[I_FOOT_VIS + 2 * k + j]
+                    sole_pts[j, 0], sole_pts[j, 1], sole_pts[j, 2] = tilt.unlevel(u, X[a, 0], X[a, 1], X[a, 2])
+                    for c in range(3):
+                        sole_pts[j, c] += z[Z_ROOT + c]
+                _foot_lock(rf, ri, st, k, t, hips, u, dt, person, sole_pts, out)
             y = max(y, rf[F_GROUND_OFFSET] - _lowest_sole(rf, ri, out))
     return True, t, tracked, y
 
 
 @njit(cache=True)
-def _foot_lock(rf, ri, st, k, t, hips, u, dt, person, foot, out):
+def _foot_lock(rf, ri, st, k, t, hips, u, dt, person, soles, out):
     """Leg ``k`` (0 left, 1 right): contact in or out (``CONTACT_*``), and while planted the foot
     held where it landed: the knee's hinge angle set for the hip → ankle distance (law of cosines),
     then the thigh swung (smallest rotation) to point the ankle at its anchor, so the knee stays in
     its hinge plane; the foot keeps its world orientation. ``hips``: the hips bone's position,
     ``u``: the tilt's up vector in use, ``person``: the foot's height above the floor as the
     landmarks show it (metres, the avatar's scale; the contact's height is the lower of that and
-    the avatar's own), ``foot``: the person's foot (its heel and toe's midpoint) in the camera
-    frame (metres): its speed and drift (levelled by ``u``) are what plant and release the foot,
+    the avatar's own), ``soles (2, 3)``: the person's heel and toe in the camera frame (metres):
+    their midpoint's speed plants and releases the foot, and it drifts (levelled by ``u``) as far
+    as the one of them that moved less (a turn on the ball of the foot circles the heel and the
+    midpoint about the planted toe),
     ``out (B, 4)`` the local rotations, changed in place."""
     b = I_LIMB_BONES + 3 * (k + 2)
     iu, il, iff = ri[b], ri[b + 1], ri[b + 2]
@@ -1304,6 +1309,7 @@ def _foot_lock(rf, ri, st, k, t, hips, u, dt, person, foot, out):
     kk = int(st[f + FOOT_K]) if fresh else 0
     if kk == 0:
         st[f + FOOT_T0] = t
+    foot = _axpy(0.5, _axpy(1.0, _v3(soles[0], 0), _v3(soles[1], 0)), (0.0, 0.0, 0.0))
     speed = math.inf
     for back in range(1, min(kk, FOOT_RING - 1) + 1):
         r = f + FOOT_PAST + FOOT_ROW * ((kk - back) % FOOT_RING)
@@ -1330,17 +1336,19 @@ def _foot_lock(rf, ri, st, k, t, hips, u, dt, person, foot, out):
     off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * int(st[f + FOOT_J])))
     if st[f + FOOT_LOCKED] > 0.0:
         if starting and not judged:     # (not yet known to stand: how far it drifts counts from
-            _put3(st, f + FOOT_PERSON, foot)    # where it is when its speed can first be judged)
+            _put_soles(st, f + FOOT_PERSON, soles)      # where it is when its speed can first be judged)
         a = _axpy(-1.0, _v3(st, f + FOOT_ANCHOR), _axpy(1.0, off, ankle))
-        dx, _, dz = tilt.level(u, *_axpy(-1.0, _v3(st, f + FOOT_PERSON), foot))
-        drift = math.hypot(dx, dz)
+        drift = math.inf
+        for j in range(2):
+            dx, _, dz = tilt.level(u, *_axpy(-1.0, _v3(st, f + FOOT_PERSON + 3 * j), _v3(soles[j], 0)))
+            drift = min(drift, math.hypot(dx, dz))
         if (not judged and not starting) or speed > CONTACT_OUT_SPEED and judged or height > CONTACT_OUT_M or \
                 drift > CONTACT_DRIFT_M or math.sqrt(_dot(a, a)) > CONTACT_REACH_M:
             st[f + FOOT_LOCKED] = 0.0
     elif height < CONTACT_IN_M and speed < CONTACT_IN_SPEED or starting and not judged and height < CONTACT_OUT_M:
         st[f + FOOT_LOCKED] = 1.0
         st[f + FOOT_J] = jlow
-        _put3(st, f + FOOT_PERSON, foot)
+        _put_soles(st, f + FOOT_PERSON, soles)
         off = rotate_parts(q_foot, _v3(rf, F_SOLE_REST + 6 * k + 3 * jlow))
         r = _landed(st, f, kk + 1, u)
         _put3(st, f + FOOT_ANCHOR, _v3(st, r + 4 + 3 * jlow))
@@ -1395,6 +1403,13 @@ def _foot_lock(rf, ri, st, k, t, hips, u, dt, person, foot, out):
         if st[S_T_GOOD + i] == t:
             _put4(st, S_LAST_GOOD + 4 * i, q)
         _put4(st, S_PREV_OUT + 4 * i, q)
+
+
+@njit(cache=True)
+def _put_soles(st, o, soles):
+    """The person's heel and toe ``soles (2, 3)`` into ``st[o:o + 6]``."""
+    _put3(st, o, _v3(soles[0], 0))
+    _put3(st, o + 3, _v3(soles[1], 0))
 
 
 @njit(cache=True)

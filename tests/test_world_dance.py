@@ -131,20 +131,15 @@ def test_dance_other_noise_seeds_live(who, seed):
         assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10 and s["sink.max"] <= 0.02, (pitch, s)
 
 
-_WIDE_PELVIS = pytest.mark.xfail(strict=True, reason=(
-    "issue 17, reported to the lead: the lock lets go mid-turn (about 100 deg in, 10.57 s) because "
-    "the person's heel-toe midpoint, which circles the planted toe at 13 cm, drifts past "
-    "CONTACT_DRIFT_M; the robot's unlocked toe, carried round by its 0.5 m pelvis, then slides "
-    "24-30 cm (p95 24-28 cm over the turn, every pitch, seed and mode)"))
-
-
 @pytest.mark.parametrize("mode", ["live", "offline"])
 @pytest.mark.parametrize("pitch", [0.0, 20.0, 35.0])
-@pytest.mark.parametrize("who", ["default", pytest.param("robot", marks=_WIDE_PELVIS)])
+@pytest.mark.parametrize("who", ["default", "robot"])
 def test_dance_turn_holds_the_planted_toe(who, pitch, mode):
     """The 360° turn on the left ball: its toe stands (a true contact the whole turn) while the foot
     turns about it. The issue's p95 slide bar on the turn's frames alone: ≤ 10 cm from where the
-    toe's contact began (human proportions: 3–7 cm)."""
+    toe's contact began. The lock's drift is the one of the heel and the toe that moved less: the
+    heel–toe midpoint circles the planted toe 13 cm out, and judged by it the lock let go 100° into
+    the turn, where the robot's 0.5 m pelvis carried its unlocked toe 24–30 cm."""
     sc = scene("dance")
     skel = _skeleton(who)
     _, local, hips, _ = _solved(who, pitch, mode)

@@ -116,13 +116,15 @@ class Camera:
     pitch_deg: float = 20.0
     fov_deg: float = 60.0
     aspect: float = ASPECT
+    roll_deg: float = 0.0       # clockwise as the camera sees it (the image's right side lower)
 
     def axes(self) -> np.ndarray:
         """``(3, 3)`` rows: the camera's right, down and forward axes in the world."""
-        p = np.radians(self.pitch_deg)
+        p, r = np.radians(self.pitch_deg), np.radians(self.roll_deg)
         fwd = np.array([0.0, -np.sin(p), -np.cos(p)])
         right = np.array([1.0, 0.0, 0.0])
-        return np.stack((right, np.cross(fwd, right), fwd))
+        down = np.cross(fwd, right)
+        return np.stack((np.cos(r) * right - np.sin(r) * down, np.sin(r) * right + np.cos(r) * down, fwd))
 
 
 @dataclass
