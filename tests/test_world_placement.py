@@ -529,3 +529,20 @@ def test_the_feet_pair_pins_the_tilt_along_the_stance():
     p0, _ = tilt.pitch_roll(np.array(tilt._fuse(*body, np.radians(tilt.BENT_SIGMA_DEG) ** 2, np.zeros(tilt.T_SIZE), b)))
     assert p0 == pytest.approx(tilt.pitch_roll(np.array(tilt._shrink(*body, np.radians(tilt.BENT_SIGMA_DEG))))[0], abs=1e-6)
     assert abs(p0 - 30.0) > 1.5, p0
+
+
+@pytest.mark.parametrize("clip, roll, least", [("dance", 6.0, 4.5), ("dance", -5.0, -3.5), ("cmu_01_01", 6.0, 0.5)])
+def test_a_rolled_camera(clip, roll, least):
+    """A camera rolled sideways (pitched 20°): the roll is estimated toward the truth from the
+    floor, never past it, by as much as the feet's spread sideways shows (tilt.SOLE_BIAS_M; the
+    prior keeps cameras near level, tilt.PRIOR_ROLL_DEG). The dance travels ±1 m across the view:
+    it shows the roll (6° read as 5.2°); the walk toward the camera hardly does (1.5°): there the
+    lean stays under the camera's roll, not over it."""
+    sc = scene(clip)
+    seen = observe(sc, Camera(pitch_deg=20.0, roll_deg=roll), seed=1)
+    local, hips, tilts = solve(default_skeleton(), sc, seen, SolverConfig(), True)
+    s = summary(measure(default_skeleton(), sc, seen, local, hips, tilts))
+    end = tilts[-1]
+    assert end["source"] == "floor" and abs(end["pitch_deg"] - 20.0) <= 1.5, end
+    assert abs(least) <= abs(end["roll_deg"]) <= abs(roll) + 0.5 and np.sign(end["roll_deg"]) == np.sign(roll), end
+    assert s["up.med"] < abs(roll) + 0.5, s
