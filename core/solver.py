@@ -282,11 +282,11 @@ S_LEG_N = _s.add(1)                     # …over this many frames
 S_HIPS_XZ = _s.add(2)                   # the hips' place on the floor, last frame out (VRM1, m)
 #: Per foot: planted (1.0), the lock's blend weight, where it was planted (3: the sole point that
 #: touched, FOOT_J: 0 heel, 1 toe), how many frames were pushed to its past, where the person's own
-#: foot was planted (FOOT_PERSON: its heel and toe, camera frame, metres), when its run of frames began (FOOT_T0:
-#: after a gap there is no past), and its past over the last FOOT_RING frames (FOOT_ROW each,
-#: oldest overwritten: time, the person's foot in the camera frame, the avatar's unlocked heel and
-#: toe); then the time of the last frame the feet saw. (FOOT_RING covers FOOT_SPAN_MAX_S at up to
-#: 75 fps.)
+#: foot was planted (FOOT_PERSON: its heel and toe, camera frame, metres), when its run of frames
+#: began (FOOT_T0: after a gap there is no past), and its past over the last FOOT_RING frames
+#: (FOOT_ROW each, oldest overwritten: time, the person's heel–toe midpoint in the camera frame,
+#: the avatar's unlocked heel and toe); then the time of the last frame the feet saw. (FOOT_RING
+#: covers FOOT_SPAN_MAX_S at up to 75 fps.)
 FOOT_RING, FOOT_ROW = 32, 10
 FOOT_LOCKED, FOOT_W, FOOT_ANCHOR, FOOT_K, FOOT_J, FOOT_PERSON, FOOT_T0, FOOT_PAST = 0, 1, 2, 5, 6, 7, 13, 14
 FOOT_LEN = FOOT_PAST + FOOT_ROW * FOOT_RING
@@ -1261,9 +1261,9 @@ def _solve_z(rf, ri, st, t, z, tracked, seen, out):
                 person = (min(up[2 * k], up[2 * k + 1]) - lowest) * scale if h > -math.inf else math.inf
                 if not (up[2 * k] > -math.inf and up[2 * k + 1] > -math.inf):
                     person = math.inf     # (a foot not seen whole: never planted by it)
-                # The person's own foot (its heel and toe's midpoint) where the camera sees it
-                # (metres, camera frame: the root plus the landmarks turned back from level):
-                # whether it stands still and how far it drifts are the person's, whatever the
+                # The person's own heel and toe where the camera sees them (metres, camera frame:
+                # the root plus the landmarks turned back from level): whether the foot stands
+                # still and how far it drifts are the person's, whatever the
                 # avatar's legs (a wider pelvis, other lengths move its unlocked foot while the
                 # person's stands), the tilt still settling or the first frame's place refitted.
                 sole_pts = np.empty((2, 3))      # (its heel, its toe)
@@ -1309,7 +1309,7 @@ def _foot_lock(rf, ri, st, k, t, hips, u, dt, person, soles, out):
     kk = int(st[f + FOOT_K]) if fresh else 0
     if kk == 0:
         st[f + FOOT_T0] = t
-    foot = _axpy(0.5, _axpy(1.0, _v3(soles[0], 0), _v3(soles[1], 0)), (0.0, 0.0, 0.0))
+    foot = (0.5 * (soles[0, 0] + soles[1, 0]), 0.5 * (soles[0, 1] + soles[1, 1]), 0.5 * (soles[0, 2] + soles[1, 2]))
     speed = math.inf
     for back in range(1, min(kk, FOOT_RING - 1) + 1):
         r = f + FOOT_PAST + FOOT_ROW * ((kk - back) % FOOT_RING)
