@@ -21,6 +21,10 @@ Two witnesses, the first that has seen enough wins:
   by the posture's lean (a boxer's hips behind the balls of the feet: 10°), and the toes of a person
   on the balls of the feet, who has not stepped yet, show a line, not a plane (``T_PICK`` 2).
 
+Each estimate is weighed against a prior on cameras (``PRIOR_*_DEG``: looking down by tens of
+degrees at most, level sideways); the floor's, also against the chance that the camera stands level
+(``LEVEL_SHARE``: a floor that cannot tell its camera from a level one is read as level).
+
 The up vector applied (``T_UP``) starts at the first estimate and then turns toward the newest one
 at a bounded rate: fast for the first seconds of each witness (``FAST_DEG_S`` for ``FAST_S``),
 slowly after (``SLOW_DEG_S``), so it never jumps. Everything here is compiled and called by the solver's step;
@@ -55,6 +59,11 @@ FAST_DEG_S, FAST_S, SLOW_DEG_S = 30.0, 3.0, 3.0
 #: How far cameras are tilted (degrees, a prior centred on level): pitch widely (a webcam on a
 #: monitor looks down 10–35°), roll little (a camera on a monitor or tripod stands level sideways).
 PRIOR_PITCH_DEG, PRIOR_ROLL_DEG = 30.0, 4.0
+#: …and many stand level (a tripod, a shelf, a laptop's upright lid): this share of the prior is a
+#: level camera (within LEVEL_SIGMA_DEG). A floor that cannot tell its camera from a level one
+#: (the soles' own unevenness tips it by a degree or so) is then read as level, as the solve
+#: without tilt would have it; one that can, as it shows.
+LEVEL_SHARE, LEVEL_SIGMA_DEG = 0.3, 0.5
 #: The body's vertical as a witness of up: the hips over the ankles lean by a posture's few degrees.
 BODY_SIGMA_DEG = 8.0
 #: The same on bent legs, balanced on both feet at rest (a boxer's guard, a crouch): the hips over
@@ -222,6 +231,45 @@ def _posterior(ex, ey, ez, cpp, cpr, crr):
     independent): the Gaussian posterior's mean, P (P + C)⁻¹ e."""
     p, r = _posterior_angles(ex, ey, ez, cpp, cpr, crr)
     return _up(p, r)
+
+
+@njit(cache=True)
+def _posterior_mixed(ex, ey, ez, cpp, cpr, crr):
+    """:func:`_posterior` under the prior that mixes a level camera (LEVEL_SHARE, LEVEL_SIGMA_DEG)
+    with the tilted ones (PRIOR_*_DEG): the posterior mean, each component's mean weighed by how
+    well it explains the estimate (:func:`_level_weight`). Smooth in ``e``: no jumps."""
+    p, r = _posterior_angles(ex, ey, ez, cpp, cpr, crr)
+    return _toward_level(p, r, _level_weight(ex, ey, ez, cpp, cpr, crr))
+
+
+@njit(cache=True)
+def _toward_level(p, r, w):
+    """The up vector of pitch ``p`` and roll ``r`` (radians) the share ``w`` of the way to level:
+    the mixture's mean, the level component's own mean being level (LEVEL_SIGMA_DEG is small
+    against any estimate's error)."""
+    return _up((1.0 - w) * p, (1.0 - w) * r)
+
+
+@njit(cache=True)
+def _level_weight(ex, ey, ez, cpp, cpr, crr):
+    """The level camera's share of the posterior, given the estimate ``e`` (unit up) whose pitch
+    and roll err with the covariance ``[[cpp, cpr], [cpr, crr]]`` (radians²): LEVEL_SHARE and the
+    tilted prior's remainder, each times its evidence N(e; 0, P + C)."""
+    pitch = math.asin(min(1.0, max(-1.0, -ez)))
+    roll = math.atan2(ex, -ey)
+    lv = math.radians(LEVEL_SIGMA_DEG) ** 2
+    pp, pr = math.radians(PRIOR_PITCH_DEG) ** 2, math.radians(PRIOR_ROLL_DEG) ** 2
+    level = LEVEL_SHARE * _evidence(pitch, roll, lv + cpp, cpr, lv + crr)
+    tilted = (1.0 - LEVEL_SHARE) * _evidence(pitch, roll, pp + cpp, cpr, pr + crr)
+    return level / (level + tilted) if level + tilted > 0.0 else 0.0
+
+
+@njit(cache=True)
+def _evidence(p, r, a, b, d):
+    """The Gaussian density of ``(p, r)`` under the covariance ``[[a, b], [b, d]]`` (its 2π
+    dropped: only ratios are used)."""
+    det = a * d - b * b
+    return math.exp(-0.5 * (d * p * p - 2.0 * b * p * r + a * r * r) / det) / math.sqrt(det)
 
 
 @njit(cache=True)
@@ -493,7 +541,7 @@ def update(st, o, t, soles, sole_ok, have_soles, body, standing, support):
             src = SRC_BODY
             ex, ey, ez = _fuse(ex, ey, ez, math.radians(BENT_SIGMA_DEG) ** 2, st, o + T_PAIR)
     else:
-        ex, ey, ez = _posterior(ex, ey, ez, f_pp, f_pr, f_rr)
+        ex, ey, ez = _posterior_mixed(ex, ey, ez, f_pp, f_pr, f_rr)
     if src == SRC_NONE:
         if st[o + T_HAVE] == 0.0:
             st[o + T_HAVE] = 1.0       # level until there is evidence

@@ -58,14 +58,12 @@ def test_lean_and_root(skel, clip, pitch, mode):
     assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10, s
     assert today["slide.med"] > 0.05, today
     if pitch == 0.0:
-        # A level camera: within 0.6° of today's (which knows it is level; live 3.25° against
-        # 2.76° on CMU, 2.6° against 2.36° on mocapbank, offline equal). The estimate sees the floor
-        # the soles show: in this marker model CMU's left toe stands 0.8 cm higher than its right,
-        # and a foot's heel and toe points differ in height, which tilts the floor the first
-        # footprints show by up to 5° in pitch (the prior, wide in pitch, cannot tell that from a
-        # camera looking down) until the walk spreads them; the roll is trusted only as far as the
-        # feet's spread sideways allows (tilt.SOLE_BIAS_M), so it stays within 0.7° of level.
-        assert s["up.med"] <= today["up.med"] + 0.6, (s, today)
+        # A level camera: within 0.2° of today's (which knows it is level). The soles of this marker
+        # model stand unevenly (CMU's left toe 0.8 cm above its right, heels and toes at different
+        # heights): the floor they show is tipped by 0.6–1.0°, which leaned the live walk and crouch
+        # 0.3–0.5° more than today's. The prior's level share (tilt.LEVEL_SHARE) reads a floor that
+        # cannot tell its camera from a level one as level.
+        assert s["up.med"] <= today["up.med"] + 0.2, (s, today)
     else:
         # The check can fail: today's solve leans by the camera's pitch.
         assert today["up.med"] >= pitch - 3.0, today
@@ -546,3 +544,23 @@ def test_a_rolled_camera(clip, roll, least):
     assert end["source"] == "floor" and abs(end["pitch_deg"] - 20.0) <= 1.5, end
     assert abs(least) <= abs(end["roll_deg"]) <= abs(roll) + 0.5 and np.sign(end["roll_deg"]) == np.sign(roll), end
     assert s["up.med"] < abs(roll) + 0.5, s
+
+
+def test_a_floor_that_cannot_tell_its_camera_from_a_level_one_reads_as_level():
+    """tilt._posterior_mixed: the prior mixes a level camera (tilt.LEVEL_SHARE) with tilted ones.
+    A floor whose roll is known only to 6.8° (feet a stride apart sideways, as on CMU 01_01) and
+    reads −2.8° is taken as nearly level (before: the roll prior alone left −0.7°, which leaned a
+    level camera's walk 0.3–0.5° more than the solve without tilt); one that pins a 20° pitch to 1.6°
+    keeps it; the blend is smooth between."""
+    def post(pitch, roll, sd_p, sd_r):
+        u = tilt.up_from_pitch_roll(pitch, roll)
+        c = (np.radians(sd_p) ** 2, 0.0, np.radians(sd_r) ** 2)
+        return tilt.pitch_roll(np.array(tilt._posterior_mixed(*u, *c))), tilt._level_weight(*u, *c)
+
+    (p, r), w = post(-0.07, -2.8, 1.6, 6.8)
+    assert w > 0.8 and abs(r) < 0.2 and abs(p) < 0.05, (p, r, w)
+    (p, r), w = post(20.0, 0.5, 1.6, 6.8)
+    assert w < 1e-6 and abs(p - 20.0) < 0.1, (p, r, w)
+    pitches = [post(x, 0.0, 2.0, 4.0)[0][0] for x in np.linspace(0.0, 12.0, 49)]
+    assert np.all(np.diff(pitches) > 0.0) and np.max(np.diff(pitches)) < 1.0, np.round(pitches, 2)
+    assert abs(pitches[-1] - 12.0) < 0.3
