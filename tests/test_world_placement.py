@@ -53,7 +53,7 @@ def test_lean_and_root(skel, clip, pitch, mode):
     # unlocked foot swings further on a turn: released by that, live mocapbank slid 12–16 cm p95,
     # offline CMU 11–12 cm) and the speed (judged on the robot's foot, which moves while the
     # person's stands, the lock took hold late and held the foot where it had got to: live on the
-    # walk median 3.4–3.6 cm, p95 10.6–11.1 cm; now 1.5–2.4 and 5.0–7.8 cm over three seeds).
+    # walk median 3.4–3.6 cm, p95 10.6–11.1 cm; now 1.4–2.4 and 4.6–7.5 cm over three seeds).
     assert s["sink.max"] <= 0.02, s
     assert s["slide.med"] <= 0.03 and s["slide.p95"] <= 0.10, s
     assert today["slide.med"] > 0.05, today
